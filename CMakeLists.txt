@@ -1,0 +1,37 @@
+# The plain C++17 geometry side of Crevasse: surfaces, re-tiling, cracks and
+# their commands. No OpenFOAM in here; ./Allwmake configures and builds it.
+cmake_minimum_required(VERSION 3.16)
+project(Crevasse LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+# Each part adds its library, commands and tests; listed in dependency order.
+foreach(part
+        src/surface
+        src/retile
+        src/cracks
+        applications/utilities/surfaceQuality
+        applications/utilities/retileSurface
+        applications/utilities/crackSurface
+        tests/unit
+        bench)
+    if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)
+        add_subdirectory(${part})
+    endif()
+endforeach()
