@@ -1,0 +1,175 @@
+// The building blocks of re-tiling, one function per step of Turk's algorithm,
+// on plain data so each can be tested on its own. retileSurface() chains them.
+#pragma once
+
+#include "crevasse/surface/mesh.hpp"
+#include "crevasse/surface/topology.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace crevasse {
+
+class SurfaceDistance;
+
+namespace retile {
+
+// ---------------------------------------------------------------- input surface
+
+// Fixed geometry and adjacency of the input mesh, shared by all steps.
+struct SurfaceGeometry {
+    const TriangleMesh* mesh = nullptr;
+    EdgeTable edges;
+    std::vector<Vec3> normals;                    // unit normal per triangle
+    std::vector<double> areas;
+    std::vector<std::array<int, 3>> neighbours;   // across edge k (corners k, k+1); -1 on a boundary
+    std::vector<int> component;                   // connected component of each triangle
+    int componentCount = 0;
+    std::vector<char> componentClosed;            // 1 if the component has no boundary edge
+    double totalArea = 0;
+    double diagonal = 0;                          // bounding-box diagonal
+
+    const Vec3& corner(int t, int k) const { return mesh->points[mesh->triangles[t][k]]; }
+};
+
+SurfaceGeometry analyseSurface(const TriangleMesh& mesh);
+
+// A point on the surface and the triangle it lies on.
+struct SurfacePoint {
+    Vec3 position = Vec3::Zero();
+    int triangle = -1;
+};
+
+// Barycentric coordinates of x (projected onto the plane of t) with respect to t's corners.
+Vec3 barycentric(const SurfaceGeometry& g, int t, const Vec3& x);
+Vec3 fromBarycentric(const SurfaceGeometry& g, int t, const Vec3& b);
+// Moves a point of t at least `margin` (in barycentric units) inside t.
+Vec3 clampInside(const SurfaceGeometry& g, int t, const Vec3& x, double margin);
+
+// Uniform double in [0, 1) from 53 random bits: the same on every standard library.
+inline double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+// ---------------------------------------------------------------- step 1: candidates
+
+// Splits `count` candidates among the components by area (largest remainder),
+// with at least `minimumPerClosed` on every closed component.
+std::vector<int> shareByArea(const SurfaceGeometry& g, int count, int minimumPerClosed);
+
+// perComponent[c] points on component c, triangle chosen with probability
+// proportional to area, uniform inside it; kept `margin` away from the edges.
+std::vector<SurfacePoint> sampleAreaWeighted(const SurfaceGeometry& g, const std::vector<int>& perComponent,
+                                             std::mt19937_64& rng, double margin = 1e-6);
+
+// Boundary loops as vertex sequences, in the direction of the triangles' orientation.
+std::vector<std::vector<int>> boundaryLoops(const SurfaceGeometry& g);
+
+struct BoundaryPlacement {
+    std::vector<int> corners;                 // old boundary vertices that are kept
+    std::vector<SurfacePoint> points;         // evenly spaced points on boundary edges
+    std::vector<int> edge;                    // the boundary edge each point lies on
+    std::vector<double> parameter;            // position along edge (a -> b of its EdgeKey), in (0, 1)
+};
+
+// Corners are boundary vertices turning by more than cornerAngleDegrees (the first
+// vertex of a loop without any); between consecutive corners round(length/spacing)-1
+// points are spaced evenly by arc length, and at least 3 vertices stay per loop.
+BoundaryPlacement placeBoundaryPoints(const SurfaceGeometry& g, double spacing, double cornerAngleDegrees);
+
+// ---------------------------------------------------------------- step 2: repulsion
+
+// Turk's unfolding: the position of q seen from the plane of triangle t. Points on t
+// are unchanged; others are rotated about an edge of t (the shared edge if q's
+// triangle is a neighbour, else the edge nearest to q) into t's plane, outside t.
+Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q);
+
+// Moves p by `move` (in the plane of p's triangle) across the surface: when the move
+// leaves the triangle it continues into the neighbour, rotated into its plane about
+// the shared edge, until it ends inside a triangle. It stops at boundary edges.
+// The result is kept `margin` (barycentric) inside its triangle.
+SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, const Vec3& move,
+                           double margin = 1e-6);
+
+// One repulsion step (forces from all points, then all movable points walk):
+// f = (r - d)(p - q)/d for unfolded neighbours closer than r, summed, times damping.
+void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points,
+                   const std::vector<char>& movable, double radius, double damping);
+
+// ---------------------------------------------------------------- step 3: insertion
+
+struct PointLocation {
+    enum Kind { inTriangle, onEdge, atVertex };
+    Kind kind = inTriangle;
+    int element = -1;        // triangle, edge (EdgeTable index) or old vertex
+    double parameter = 0;    // onEdge: position along a -> b of the EdgeKey, in (0, 1)
+};
+
+// Classifies a surface point: on a corner or an edge of its triangle if within
+// `tolerance` (barycentric), else inside.
+PointLocation locate(const SurfaceGeometry& g, const SurfacePoint& p, double tolerance);
+
+// A mesh that changes locally: triangles are removed (marked dead) and added.
+struct EditableMesh {
+    std::vector<Vec3> points;
+    std::vector<Triangle> triangles;
+    std::vector<char> alive;
+    std::vector<std::vector<int>> pointTriangles;   // alive triangles at each point
+
+    EditableMesh() = default;
+    explicit EditableMesh(const TriangleMesh& mesh);
+    int addPoint(const Vec3& p);
+    int addTriangle(const Triangle& t);
+    void removeTriangle(int t);
+    bool hasEdge(int a, int b) const;
+    bool hasTriangleOn(int a, int b, int c) const;   // any orientation
+    // Alive triangles over used points, renumbered in increasing index order.
+    TriangleMesh compact(std::vector<int>* newIndexOfPoint = nullptr) const;
+};
+
+struct Insertion {
+    EditableMesh mesh;                // old vertices keep their numbers, new ones follow
+    std::vector<int> vertexOfPoint;   // mesh vertex of each inserted point (-1 if merged)
+    int merged = 0;                   // points that coincided with another and were dropped
+};
+
+// Shape-preserving retriangulation: each triangle holding points (inside or on its
+// edges) is replaced by a constrained Delaunay triangulation in its own plane that
+// keeps its edges; points on an edge split it in both neighbours.
+Insertion insertPoints(const SurfaceGeometry& g, const std::vector<SurfacePoint>& points,
+                       const std::vector<PointLocation>& where);
+
+// ---------------------------------------------------------------- step 4: removal
+
+// True if the closed polygon is simple and counter-clockwise (exact predicates).
+bool isSimpleCounterClockwise(const std::vector<Eigen::Vector2d>& polygon);
+
+// Greedy triangulation of a simple counter-clockwise polygon: diagonals by increasing
+// length (lengths3d[i][j] order, or 2D length if empty), accepted when inside the
+// polygon, crossing no edge or accepted diagonal, and allowed(i, j).
+// Returns false if it cannot complete; else triangles as polygon indices, CCW.
+bool greedyTriangulate(const std::vector<Eigen::Vector2d>& polygon, const std::vector<Vec3>& polygon3d,
+                       const std::function<bool(int, int)>& allowed, std::vector<std::array<int, 3>>& triangles);
+
+// The 12 directions of the thesis' fallback planes (icosahedron vertices, unit).
+const std::array<Vec3, 12>& fallbackDirections();
+
+// Removes vertex v: deletes its star, projects the hole boundary onto the plane of
+// the vertex normal, then of each fallback direction, until it is a simple polygon
+// that the greedy triangulation fills without creating an existing edge. A boundary
+// vertex's hole is closed by the chord between its two boundary neighbours.
+// Returns false (mesh unchanged) if no plane works.
+bool removeVertex(EditableMesh& mesh, int v);
+
+// ---------------------------------------------------------------- step 5: quality
+
+// Flips interior edges while that raises the smaller minimum angle of the two
+// triangles, the new edge's midpoint stays within `tolerance` of the surface, and the
+// new triangles' normals stay within ~25 degrees of the old ones. Points never move.
+int flipForQuality(EditableMesh& mesh, const SurfaceDistance& surface, double tolerance, int maxPasses = 30);
+
+}  // namespace retile
+}  // namespace crevasse

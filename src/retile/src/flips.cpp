@@ -1,0 +1,70 @@
+// Optional final pass: edge flips that raise the minimum angle. Vertices never move;
+// a flip is taken only where the new edge stays close to the input surface and the
+// new triangles face the way the old ones did, so the shape is kept.
+#include "crevasse/retile/steps.hpp"
+#include "crevasse/retile/surfaceDistance.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crevasse::retile {
+
+namespace {
+
+double smallestAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
+    auto angle = [](const Vec3& at, const Vec3& p, const Vec3& q) {
+        const Vec3 u = p - at, w = q - at;
+        return std::atan2(u.cross(w).norm(), u.dot(w));
+    };
+    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+Vec3 unitNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 n = (b - a).cross(c - a);
+    const double len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+}  // namespace
+
+int flipForQuality(EditableMesh& mesh, const SurfaceDistance& surface, double tolerance, int maxPasses) {
+    const double minCos = std::cos(25.0 * M_PI / 180.0);
+    int flips = 0;
+    for (int pass = 0; pass < maxPasses; ++pass) {
+        int flippedThisPass = 0;
+        const int count = int(mesh.triangles.size());
+        for (int t = 0; t < count; ++t) {
+            for (int k = 0; k < 3 && mesh.alive[t]; ++k) {
+                const Triangle tri = mesh.triangles[t];
+                const int a = tri[k], b = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+                int other = -1;
+                for (int s : mesh.pointTriangles[a])
+                    if (s != t && cornerOf(mesh.triangles[s], b) >= 0) other = s;
+                if (other < 0 || other < t) continue;   // boundary, or seen from the other side
+                const Triangle& tri2 = mesh.triangles[other];
+                const int d = tri2[0] + tri2[1] + tri2[2] - a - b;
+                if (c == d || mesh.hasEdge(c, d)) continue;
+                const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
+                const double before = std::min(smallestAngle(pa, pb, pc), smallestAngle(pb, pa, pd));
+                const double after = std::min(smallestAngle(pa, pd, pc), smallestAngle(pd, pb, pc));
+                if (after <= before + 1e-9) continue;
+                const Vec3 oldNormal = (unitNormal(pa, pb, pc) + unitNormal(pb, pa, pd)).normalized();
+                if (unitNormal(pa, pd, pc).dot(oldNormal) < minCos || unitNormal(pd, pb, pc).dot(oldNormal) < minCos)
+                    continue;
+                if (surface.distance(0.5 * (pc + pd)) > tolerance) continue;
+                mesh.removeTriangle(t);
+                mesh.removeTriangle(other);
+                mesh.addTriangle({a, d, c});
+                mesh.addTriangle({d, b, c});
+                ++flippedThisPass;
+            }
+        }
+        flips += flippedThisPass;
+        if (flippedThisPass == 0) break;
+    }
+    return flips;
+}
+
+}  // namespace crevasse::retile

@@ -1,0 +1,82 @@
+// Input-surface analysis and barycentric helpers shared by all re-tiling steps.
+#include "crevasse/retile/steps.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <deque>
+
+namespace crevasse::retile {
+
+SurfaceGeometry analyseSurface(const TriangleMesh& mesh) {
+    SurfaceGeometry g;
+    g.mesh = &mesh;
+    g.edges = buildEdgeTable(mesh);
+    const int nTri = int(mesh.triangles.size());
+    g.normals.resize(nTri);
+    g.areas.resize(nTri);
+    g.neighbours.resize(nTri);
+    for (int t = 0; t < nTri; ++t) {
+        const Vec3 c = (g.corner(t, 1) - g.corner(t, 0)).cross(g.corner(t, 2) - g.corner(t, 0));
+        const double n = c.norm();
+        g.normals[t] = n > 0 ? Vec3(c / n) : Vec3::Zero();
+        g.areas[t] = 0.5 * n;
+        g.totalArea += g.areas[t];
+        for (int k = 0; k < 3; ++k) {
+            const auto& onEdge = g.edges.edgeTriangles[g.edges.triangleEdges[t][k]];
+            int other = -1;
+            for (int s : onEdge)
+                if (s != t) other = s;
+            g.neighbours[t][k] = onEdge.size() == 2 ? other : -1;
+        }
+    }
+    // Components by breadth-first search in triangle order: a deterministic numbering.
+    g.component.assign(nTri, -1);
+    for (int seed = 0; seed < nTri; ++seed) {
+        if (g.component[seed] >= 0) continue;
+        const int c = g.componentCount++;
+        bool closed = true;
+        std::deque<int> queue{seed};
+        g.component[seed] = c;
+        while (!queue.empty()) {
+            const int t = queue.front();
+            queue.pop_front();
+            for (int k = 0; k < 3; ++k) {
+                const int s = g.neighbours[t][k];
+                if (s < 0) {
+                    closed = false;
+                } else if (g.component[s] < 0) {
+                    g.component[s] = c;
+                    queue.push_back(s);
+                }
+            }
+        }
+        g.componentClosed.push_back(closed ? 1 : 0);
+    }
+    g.diagonal = boundingBoxDiagonal(mesh);
+    return g;
+}
+
+Vec3 barycentric(const SurfaceGeometry& g, int t, const Vec3& x) {
+    const Vec3& a = g.corner(t, 0);
+    const Vec3& b = g.corner(t, 1);
+    const Vec3& c = g.corner(t, 2);
+    const Vec3 n = (b - a).cross(c - a);
+    const double nn = n.squaredNorm();
+    const double u = (c - b).cross(x - b).dot(n) / nn;
+    const double v = (a - c).cross(x - c).dot(n) / nn;
+    return Vec3(u, v, 1.0 - u - v);
+}
+
+Vec3 fromBarycentric(const SurfaceGeometry& g, int t, const Vec3& b) {
+    return b[0] * g.corner(t, 0) + b[1] * g.corner(t, 1) + b[2] * g.corner(t, 2);
+}
+
+Vec3 clampInside(const SurfaceGeometry& g, int t, const Vec3& x, double margin) {
+    Vec3 b = barycentric(g, t, x);
+    b = b.cwiseMax(margin);
+    b /= b.sum();
+    return fromBarycentric(g, t, b);
+}
+
+}  // namespace crevasse::retile

@@ -1,0 +1,139 @@
+// Step 2: repulsion (thesis eqs. 3.23, 3.24). Neighbours are found in 3D, unfolded
+// into the plane of the point's triangle, and moves walk across the surface.
+#include "crevasse/retile/steps.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace crevasse::retile {
+
+namespace {
+
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + s * ab)).norm();
+}
+
+}  // namespace
+
+Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q) {
+    if (q.triangle == t) return q.position;
+    int edge = -1;
+    for (int k = 0; k < 3; ++k)
+        if (g.neighbours[t][k] == q.triangle) edge = k;
+    if (edge < 0) {
+        double best = std::numeric_limits<double>::max();
+        for (int k = 0; k < 3; ++k) {
+            const double d = distanceToSegment(q.position, g.corner(t, k), g.corner(t, (k + 1) % 3));
+            if (d < best) {
+                best = d;
+                edge = k;
+            }
+        }
+    }
+    // Rotate about the edge line into t's plane, onto the side away from t:
+    // the distance to the edge line and the position along it are kept.
+    const Vec3& a = g.corner(t, edge);
+    const Vec3 along = (g.corner(t, (edge + 1) % 3) - a).normalized();
+    const Vec3 outward = along.cross(g.normals[t]);
+    const Vec3 rel = q.position - a;
+    const double s = rel.dot(along);
+    const double rho = (rel - s * along).norm();
+    return a + s * along + rho * outward;
+}
+
+SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, const Vec3& move, double margin) {
+    int t = p.triangle;
+    Vec3 x = p.position;
+    Vec3 m = move - move.dot(g.normals[t]) * g.normals[t];
+    int entered = -1;   // edge we came in through: never the exit of the next triangle
+    for (int step = 0; step < 1000 && m.squaredNorm() > 0; ++step) {
+        const Vec3 b0 = barycentric(g, t, x);
+        const Vec3 b1 = barycentric(g, t, x + m);
+        if (b1.minCoeff() >= 0) {
+            x += m;
+            break;
+        }
+        // The first corner coordinate to reach zero names the exit edge (opposite that corner).
+        int exitCorner = -1;
+        double exitAt = std::numeric_limits<double>::max();
+        for (int i = 0; i < 3; ++i) {
+            if (b1[i] >= 0 || g.edges.triangleEdges[t][(i + 1) % 3] == entered) continue;
+            const double s = std::max(0.0, b0[i]) / (std::max(0.0, b0[i]) - b1[i]);
+            if (s < exitAt) {
+                exitAt = s;
+                exitCorner = i;
+            }
+        }
+        if (exitCorner < 0) {   // only leaves through the edge it came in by: rounding, stay
+            break;
+        }
+        exitAt = std::clamp(exitAt, 0.0, 1.0);
+        Vec3 b = b0 + exitAt * (b1 - b0);
+        b[exitCorner] = 0;
+        b = b.cwiseMax(0.0);
+        b /= b.sum();
+        const Vec3 crossing = fromBarycentric(g, t, b);
+        const int k = (exitCorner + 1) % 3;
+        const int next = g.neighbours[t][k];
+        x = crossing;
+        if (next < 0) break;   // a boundary edge stops the walk
+        const Vec3 rest = (1.0 - exitAt) * m;
+        // Rotation about the shared edge taking t's plane to next's plane.
+        const Vec3 along = (g.corner(t, (k + 1) % 3) - g.corner(t, k)).normalized();
+        const double a = rest.dot(along);
+        const double across = rest.dot(g.normals[t].cross(along));
+        m = a * along + across * g.normals[next].cross(along);
+        entered = g.edges.triangleEdges[t][k];
+        t = next;
+    }
+    return {clampInside(g, t, x, margin), t};
+}
+
+void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const std::vector<char>& movable,
+                   double radius, double damping) {
+    // Uniform grid with cells of the search radius: neighbours are in the 27 cells around.
+    auto cellOf = [radius](const Vec3& p) {
+        return Eigen::Vector3i(int(std::floor(p.x() / radius)), int(std::floor(p.y() / radius)),
+                               int(std::floor(p.z() / radius)));
+    };
+    auto keyOf = [](const Eigen::Vector3i& c) {
+        return (std::int64_t(c.x() & 0x1fffff) << 42) | (std::int64_t(c.y() & 0x1fffff) << 21) |
+               std::int64_t(c.z() & 0x1fffff);
+    };
+    std::unordered_map<std::int64_t, std::vector<int>> grid;
+    grid.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) grid[keyOf(cellOf(points[i].position))].push_back(int(i));
+
+    const double r2 = radius * radius;
+    std::vector<Vec3> moves(points.size(), Vec3::Zero());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!movable[i]) continue;
+        const SurfacePoint& p = points[i];
+        const Eigen::Vector3i c = cellOf(p.position);
+        Vec3 force = Vec3::Zero();
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                    auto it = grid.find(keyOf(c + Eigen::Vector3i(dx, dy, dz)));
+                    if (it == grid.end()) continue;
+                    for (int j : it->second) {
+                        if (j == int(i) || (points[j].position - p.position).squaredNorm() >= r2) continue;
+                        const Vec3 away = p.position - unfoldIntoPlane(g, p.triangle, points[j]);
+                        const double d = away.norm();
+                        if (d >= radius || d <= 0) continue;
+                        force += (radius - d) * away / d;
+                    }
+                }
+        moves[i] = damping * force;
+    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (movable[i]) points[i] = walkOnSurface(g, points[i], moves[i]);
+}
+
+}  // namespace crevasse::retile

@@ -1,0 +1,285 @@
+// The re-tiling driver: validates the input and chains the steps of steps.hpp.
+#include "crevasse/retile/retile.hpp"
+#include "crevasse/retile/steps.hpp"
+#include "crevasse/retile/surfaceDistance.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+namespace crevasse {
+
+namespace {
+
+std::string edgeName(int a, int b) { return "(" + std::to_string(a) + " " + std::to_string(b) + ")"; }
+
+// Number of separate fans around point p (1 for a manifold vertex).
+int fanCount(const TriangleMesh& mesh, int p, const std::vector<int>& star) {
+    // Union-find over the other corners of the star triangles, joined by each triangle.
+    std::vector<int> ids, parent;
+    auto idOf = [&](int v) {
+        const auto it = std::find(ids.begin(), ids.end(), v);
+        if (it != ids.end()) return int(it - ids.begin());
+        ids.push_back(v);
+        parent.push_back(int(parent.size()));
+        return int(ids.size()) - 1;
+    };
+    auto root = [&](int i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    for (int t : star) {
+        const Triangle& tri = mesh.triangles[t];
+        const int c = cornerOf(tri, p);
+        const int a = idOf(tri[(c + 1) % 3]), b = idOf(tri[(c + 2) % 3]);
+        parent[root(a)] = root(b);
+    }
+    int fans = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i) fans += root(int(i)) == int(i);
+    return fans;
+}
+
+}  // namespace
+
+void validateRetileInput(const TriangleMesh& input) {
+    if (input.triangles.empty()) throw RetileError("empty surface: no triangles");
+    const int nPoints = int(input.points.size());
+    for (int p = 0; p < nPoints; ++p) {
+        if (!input.points[p].allFinite())
+            throw RetileError("point " + std::to_string(p) + " has a non-finite coordinate (NaN or Inf)");
+    }
+    for (int t = 0; t < int(input.triangles.size()); ++t) {
+        const Triangle& tri = input.triangles[t];
+        for (int k = 0; k < 3; ++k) {
+            if (tri[k] < 0 || tri[k] >= nPoints)
+                throw RetileError("triangle " + std::to_string(t) + " refers to point " + std::to_string(tri[k]) +
+                                  " of " + std::to_string(nPoints));
+            if (tri[k] == tri[(k + 1) % 3])
+                throw RetileError("triangle " + std::to_string(t) + " uses point " + std::to_string(tri[k]) + " twice");
+        }
+        if (triangleArea(input, t) <= 0)
+            throw RetileError("triangle " + std::to_string(t) + " (" + std::to_string(tri[0]) + " " +
+                              std::to_string(tri[1]) + " " + std::to_string(tri[2]) + ") has zero area");
+    }
+    const EdgeTable edges = buildEdgeTable(input);
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        const auto& on = edges.edgeTriangles[e];
+        const EdgeKey& key = edges.edges[e];
+        if (on.size() > 2) {
+            std::string list;
+            for (int t : on) list += (list.empty() ? "" : ", ") + std::to_string(t);
+            throw RetileError("non-manifold edge " + edgeName(key.a, key.b) + " between points " +
+                              std::to_string(key.a) + " and " + std::to_string(key.b) + ": on " +
+                              std::to_string(on.size()) + " triangles (" + list + ")");
+        }
+        if (on.size() == 2) {
+            // Consistent orientation: the two triangles run along the edge in opposite directions.
+            auto runsForward = [&](int t) {
+                const Triangle& tri = input.triangles[t];
+                const int c = cornerOf(tri, key.a);
+                return tri[(c + 1) % 3] == key.b;
+            };
+            if (runsForward(on[0]) == runsForward(on[1]))
+                throw RetileError("triangles " + std::to_string(on[0]) + " and " + std::to_string(on[1]) +
+                                  " are oriented inconsistently across edge " + edgeName(key.a, key.b));
+        }
+    }
+    const auto stars = pointTriangles(input);
+    for (int p = 0; p < nPoints; ++p) {
+        if (stars[p].empty()) continue;
+        const int fans = fanCount(input, p, stars[p]);
+        if (fans > 1)
+            throw RetileError("non-manifold vertex " + std::to_string(p) + ": its triangles form " +
+                              std::to_string(fans) + " separate fans");
+    }
+}
+
+namespace {
+
+using namespace retile;
+
+// New vertices carry the input's point data (interpolated on their triangle) and
+// triangle data (from the input triangle nearest to each new triangle's centre).
+void transferFields(const SurfaceGeometry& g, const SurfaceDistance& distance, const std::vector<SurfacePoint>& sources,
+                    const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex, TriangleMesh& out) {
+    const TriangleMesh& in = *g.mesh;
+    if (!in.pointData.empty()) {
+        // Source of each output vertex: an old vertex kept, or an inserted point.
+        std::vector<int> oldVertex(out.points.size(), -1), point(out.points.size(), -1);
+        for (std::size_t v = 0; v < in.points.size(); ++v)
+            if (newIndex[v] >= 0) oldVertex[newIndex[v]] = int(v);
+        for (std::size_t i = 0; i < sources.size(); ++i) {
+            const int m = vertexOfPoint[i];
+            if (m >= 0 && newIndex[m] >= 0 && oldVertex[newIndex[m]] < 0) point[newIndex[m]] = int(i);
+        }
+        for (const auto& [name, field] : in.pointData) {
+            const int nc = field.components();
+            Field f = makeField(field.kind, out.points.size());
+            for (std::size_t v = 0; v < out.points.size(); ++v) {
+                if (oldVertex[v] >= 0) {
+                    for (int c = 0; c < nc; ++c) f.values[v * nc + c] = field.values[oldVertex[v] * nc + c];
+                    continue;
+                }
+                const SurfacePoint& s = sources[point[v]];
+                const Vec3 b = barycentric(g, s.triangle, s.position);
+                const Triangle& tri = in.triangles[s.triangle];
+                for (int c = 0; c < nc; ++c)
+                    f.values[v * nc + c] = b[0] * field.values[tri[0] * nc + c] +
+                                           b[1] * field.values[tri[1] * nc + c] +
+                                           b[2] * field.values[tri[2] * nc + c];
+            }
+            out.pointData[name] = std::move(f);
+        }
+    }
+    if (!in.triangleData.empty()) {
+        std::vector<int> nearest(out.triangles.size());
+        for (std::size_t t = 0; t < out.triangles.size(); ++t) distance.closestPoint(triangleCentre(out, int(t)), &nearest[t]);
+        for (const auto& [name, field] : in.triangleData) {
+            const int nc = field.components();
+            Field f = makeField(field.kind, out.triangles.size());
+            for (std::size_t t = 0; t < out.triangles.size(); ++t)
+                for (int c = 0; c < nc; ++c) f.values[t * nc + c] = field.values[nearest[t] * nc + c];
+            out.triangleData[name] = std::move(f);
+        }
+    }
+}
+
+}  // namespace
+
+RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& options) {
+    validateRetileInput(input);
+    const int nTriangles = int(input.triangles.size());
+    const int n = options.vertices;
+    if (n < 4) throw RetileError("-vertices " + std::to_string(n) + ": at least 4 vertices are needed");
+    if (double(n) > options.maxVerticesPerTriangle * nTriangles)
+        throw RetileError("-vertices " + std::to_string(n) + ": more than " +
+                          std::to_string(int(options.maxVerticesPerTriangle)) + " per input triangle (" +
+                          std::to_string(nTriangles) + " triangles); refine the input instead");
+    if (!(options.damping >= 0 && options.damping <= 1))
+        throw RetileError("-damping " + std::to_string(options.damping) + ": must be in [0, 1]");
+    if (options.repulsionSteps < 0) throw RetileError("-repulsionSteps must not be negative");
+
+    const SurfaceGeometry g = analyseSurface(input);
+    const SurfaceDistance distance(input);
+    const double spacing = std::sqrt(2.0 * g.totalArea / (std::sqrt(3.0) * n));   // hexagonal packing of N points
+    const double radius = 2.0 * std::sqrt(g.totalArea / n);                        // Turk's repulsion radius
+
+    RetileResult result;
+    const BoundaryPlacement boundary = placeBoundaryPoints(g, spacing, options.boundaryCornerAngle);
+    const int onBoundary = int(boundary.corners.size() + boundary.points.size());
+    const int freeCount = n - onBoundary;
+    if (freeCount < 0)
+        throw RetileError("-vertices " + std::to_string(n) + ": the boundary alone needs " +
+                          std::to_string(onBoundary) + " vertices");
+
+    // Fixed points: snapped to the surface, duplicates merged.
+    std::vector<SurfacePoint> fixed;
+    for (std::size_t i = 0; i < options.fixedPoints.size(); ++i) {
+        const Vec3& p = options.fixedPoints[i];
+        if (!p.allFinite()) throw RetileError("fixed point " + std::to_string(i) + " has a non-finite coordinate");
+        int t = -1;
+        const Vec3 q = distance.closestPoint(p, &t);
+        const double d = (q - p).norm();
+        if (d > options.fixedPointTolerance * g.diagonal) {
+            std::ostringstream os;
+            os << "fixed point " << i << " (" << p.x() << " " << p.y() << " " << p.z() << ") is " << d
+               << " from the surface (more than " << options.fixedPointTolerance << " x diagonal)";
+            throw RetileError(os.str());
+        }
+        bool duplicate = false;
+        for (const SurfacePoint& f : fixed) duplicate |= (f.position - q).norm() <= 1e-12 * g.diagonal;
+        if (!duplicate) fixed.push_back({q, t});
+    }
+    result.fixedPoints = int(fixed.size());
+
+    std::mt19937_64 rng(options.seed);
+    std::vector<SurfacePoint> points = sampleAreaWeighted(g, shareByArea(g, freeCount, 4), rng);
+    result.freeCandidates = int(points.size());
+    std::vector<char> movable(points.size(), 1);
+    std::vector<PointLocation> where(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) where[i] = {PointLocation::inTriangle, points[i].triangle, 0};
+    for (std::size_t i = 0; i < boundary.points.size(); ++i) {
+        points.push_back(boundary.points[i]);
+        movable.push_back(0);
+        where.push_back({PointLocation::onEdge, boundary.edge[i], boundary.parameter[i]});
+    }
+    result.boundaryCandidates = int(boundary.points.size());
+    for (const SurfacePoint& f : fixed) {
+        points.push_back(f);
+        movable.push_back(0);
+        where.push_back(locate(g, f, 1e-9));
+    }
+    const auto stars = pointTriangles(input);
+    for (int c : boundary.corners) {
+        points.push_back({input.points[c], stars[c][0]});
+        movable.push_back(0);
+        where.push_back({PointLocation::atVertex, c, 0});
+    }
+    result.boundaryCorners = int(boundary.corners.size());
+
+    for (int step = 0; step < options.repulsionSteps; ++step) repulsionStep(g, points, movable, radius, options.damping);
+
+    Insertion inserted = insertPoints(g, points, where);
+    result.mergedCandidates = inserted.merged;
+    EditableMesh& mesh = inserted.mesh;
+
+    // Remove the old vertices (those not taken over by a point), retrying those that fail.
+    std::vector<char> keep(input.points.size(), 0);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (where[i].kind == PointLocation::atVertex) keep[where[i].element] = 1;
+    std::vector<int> pending;
+    for (int v = 0; v < int(input.points.size()); ++v)
+        if (!keep[v]) pending.push_back(v);
+    while (!pending.empty()) {
+        std::vector<int> failed;
+        for (int v : pending)
+            if (!removeVertex(mesh, v)) failed.push_back(v);
+        if (failed.size() == pending.size()) break;
+        pending.swap(failed);
+    }
+    result.remainingOldVertices = int(pending.size());
+
+    if (options.improveQuality) result.flips = flipForQuality(mesh, distance, options.flipTolerance * g.diagonal);
+
+    std::vector<int> newIndex;
+    result.mesh = mesh.compact(&newIndex);
+    transferFields(g, distance, points, inserted.vertexOfPoint, newIndex, result.mesh);
+    return result;
+}
+
+std::vector<Vec3> readPointsFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw RetileError(path + ": cannot open");
+    std::vector<Vec3> points;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const auto hash = line.find('#');
+        if (hash != std::string::npos) line.erase(hash);
+        std::istringstream fields(line);
+        std::vector<std::string> words;
+        for (std::string w; fields >> w;) words.push_back(w);
+        if (words.empty()) continue;
+        auto fail = [&](const std::string& what) {
+            throw RetileError(path + ": line " + std::to_string(number) + ": " + what);
+        };
+        if (words.size() != 3) fail("expected 3 coordinates \"x y z\", found " + std::to_string(words.size()) + " fields");
+        Vec3 p;
+        for (int k = 0; k < 3; ++k) {
+            std::size_t used = 0;
+            try {
+                p[k] = std::stod(words[k], &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != words[k].size() || !std::isfinite(p[k])) fail("not a finite number: \"" + words[k] + "\"");
+        }
+        points.push_back(p);
+    }
+    return points;
+}
+
+}  // namespace crevasse
