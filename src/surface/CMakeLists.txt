@@ -4,6 +4,7 @@ add_library(crevasseSurface
     src/mesh.cpp
     src/topology.cpp
     src/implicit.cpp
+    src/checks.cpp
     src/io.cpp
     src/ioCommon.cpp
     src/ioOff.cpp
