@@ -1,4 +1,4 @@
-// Momentum predictor: interFoam's, the rheology adds its stresses later
+// Momentum predictor: interFoam's, plus the stresses of the dense phase
 MRF.correctBoundaryVelocity(U);
 
 fvVectorMatrix UEqn
@@ -9,6 +9,11 @@ fvVectorMatrix UEqn
  ==
     fvOptions(rho, U)
 );
+
+if (rheology.active())
+{
+    UEqn -= rheology.divStress(U);
+}
 
 UEqn.relax();
 

@@ -39,13 +39,6 @@ volScalarField& alpha2(mixture.alpha2());
 const dimensionedScalar& rho1 = mixture.rho1();
 const dimensionedScalar& rho2 = mixture.rho2();
 
-Info<< "Reading rheologyProperties\n" << endl;
-rigidPlasticRheology rheology
-(
-    mesh,
-    wordList({mixture.phase1Name(), mixture.phase2Name()})
-);
-
 // Density, kept with its old time for ddt(rho, U)
 volScalarField rho
 (
@@ -113,6 +106,13 @@ if (p_rgh.needReference())
 
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
+
+Info<< "Reading rheologyProperties\n" << endl;
+rigidPlasticRheology rheology
+(
+    mesh,
+    wordList({mixture.phase1Name(), mixture.phase2Name()})
+);
 
 #include "createMRF.H"
 #include "createFvOptions.H"

@@ -119,6 +119,12 @@ int main(int argc, char *argv[])
             }
         }
 
+        // Elastic strain and plastic flow, rigid regions
+        if (rheology.active())
+        {
+            rheology.correct();
+        }
+
         runTime.write();
 
         runTime.printExecutionTime(Info);

@@ -3,6 +3,9 @@
 \*---------------------------------------------------------------------------*/
 
 #include "rigidPlasticRheology.H"
+#include "rheologyParameters.H"
+#include "fvm.H"
+#include "fvc.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -68,34 +71,6 @@ Foam::rigidPlasticRheology::modelDict(const word& name) const
 }
 
 
-Foam::scalar Foam::rigidPlasticRheology::readParameter
-(
-    const dictionary& dict,
-    const word& keyword,
-    bool required,
-    bool positive,
-    scalar deflt
-) const
-{
-    if (!required && !dict.found(keyword))
-    {
-        return deflt;
-    }
-
-    const scalar value = dict.get<scalar>(keyword);
-
-    if (positive ? !(value > 0) : !(value >= 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << keyword << "' in " << dict.name()
-            << " must be " << (positive ? "positive" : "non-negative")
-            << ", not " << value
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-
 void Foam::rigidPlasticRheology::rejectUnimplemented(const word& model) const
 {
     FatalIOErrorInFunction(*this)
@@ -118,23 +93,31 @@ void Foam::rigidPlasticRheology::readControls()
             << exit(FatalIOError);
     }
 
+    if (elasticity_)
     {
-        const dictionary& dict = modelDict("elasticity");
-        elasticityActive_ = dict.get<Switch>("active");
-        const bool req = elasticityActive_;
-        modulus_ = readParameter(dict, "modulus", req, true, 0);
-        yieldStrain_ = readParameter(dict, "yieldStrain", req, false, 0);
-        flowRate_ = readParameter(dict, "flowRate", req, false, 0);
-        objective_ = dict.getOrDefault<Switch>("objective", true);
+        elasticity_->read(modelDict("elasticity"));
+    }
+    else
+    {
+        elasticity_.reset
+        (
+            new elasticStrain(mesh_, alphaName(), modelDict("elasticity"))
+        );
     }
 
     {
         const dictionary& dict = modelDict("rigidity");
         rigidityActive_ = dict.get<Switch>("active");
         const bool req = rigidityActive_;
-        cohesion_ = readParameter(dict, "cohesion", req, false, 0);
-        frictionCoefficient_ =
-            readParameter(dict, "frictionCoefficient", req, false, 0);
+        cohesion_ = rheologyParameters::read
+        (
+            dict, "cohesion", rheologyParameters::sign::nonNegative, req
+        );
+        frictionCoefficient_ = rheologyParameters::read
+        (
+            dict, "frictionCoefficient", rheologyParameters::sign::nonNegative,
+            req
+        );
         equivalentStress_ =
             req
           ? equivalentStressTypeNames.get("equivalentStress", dict)
@@ -153,7 +136,7 @@ void Foam::rigidPlasticRheology::readControls()
     }
 
     // The models come with the next versions: say so rather than ignore them
-    if (elasticityActive_) rejectUnimplemented("elasticity");
+    if (elasticity_->active()) rejectUnimplemented("elasticity");
     if (rigidityActive_) rejectUnimplemented("rigidity");
     if (frictionActive_) rejectUnimplemented("friction");
 }
@@ -171,11 +154,7 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     mesh_(mesh),
     phaseNames_(phaseNames),
     phaseName_(),
-    elasticityActive_(false),
-    modulus_(0),
-    yieldStrain_(0),
-    flowRate_(0),
-    objective_(true),
+    elasticity_(),
     rigidityActive_(false),
     cohesion_(0),
     frictionCoefficient_(0),
@@ -188,6 +167,36 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::rigidPlasticRheology::divStress(volVectorField& U) const
+{
+    tmp<fvVectorMatrix> tEqn
+    (
+        new fvVectorMatrix(U, dimForce)
+    );
+
+    // elasticity: the divergence of the elastic stress (eq 3.6)
+
+    return tEqn;
+}
+
+
+void Foam::rigidPlasticRheology::correct()
+{
+    // elasticity: strain update (eq 3.4)
+}
+
+
+Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
+{
+    scalar factor = GREAT;
+
+    // elasticity: the elastic Courant number limit (maxElasticCo)
+
+    return factor;
+}
+
 
 bool Foam::rigidPlasticRheology::read()
 {

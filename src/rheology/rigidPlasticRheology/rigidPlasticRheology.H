@@ -39,6 +39,11 @@ Description
     active model are required, those of an inactive one are checked if given.
     With every model inactive the solver is interFoam.
 
+    The solver calls, per time step:
+    - divStress(U): the rheology's stresses in the momentum equation;
+    - correct(): after the PIMPLE loop, update the elastic strain and
+      project the rigid regions.
+
 SourceFiles
     rigidPlasticRheology.C
 
@@ -49,8 +54,10 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "volFields.H"
+#include "fvMatrices.H"
 #include "Enum.H"
 #include "Switch.H"
+#include "elasticStrain.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,12 +92,8 @@ private:
         //- Name of the dense phase
         word phaseName_;
 
-        // Elasticity
-        bool elasticityActive_;
-        scalar modulus_;
-        scalar yieldStrain_;
-        scalar flowRate_;
-        bool objective_;
+        //- Elastic strain and plastic flow
+        autoPtr<elasticStrain> elasticity_;
 
         // Rigidity
         bool rigidityActive_;
@@ -107,17 +110,6 @@ private:
 
         //- The sub-dictionary, or a FatalIOError naming it
         const dictionary& modelDict(const word& name) const;
-
-        //- A non-negative (or positive) parameter: required when the model
-        //  is active, checked when given otherwise
-        scalar readParameter
-        (
-            const dictionary& dict,
-            const word& keyword,
-            bool required,
-            bool positive,
-            scalar deflt
-        ) const;
 
         void readControls();
 
@@ -141,20 +133,21 @@ public:
 
         const word& phaseName() const { return phaseName_; }
 
-        bool elasticityActive() const { return elasticityActive_; }
+        //- Name of the dense phase's volume fraction field
+        word alphaName() const { return "alpha." + phaseName_; }
+
+        const elasticStrain& elasticity() const { return *elasticity_; }
+
         bool rigidityActive() const { return rigidityActive_; }
         bool frictionActive() const { return frictionActive_; }
 
         //- Any model on: otherwise the solver is plain interFoam
         bool active() const
         {
-            return elasticityActive_ || rigidityActive_ || frictionActive_;
+            return
+                elasticity_->active() || rigidityActive_ || frictionActive_;
         }
 
-        scalar modulus() const { return modulus_; }
-        scalar yieldStrain() const { return yieldStrain_; }
-        scalar flowRate() const { return flowRate_; }
-        bool objective() const { return objective_; }
         scalar cohesion() const { return cohesion_; }
         scalar frictionCoefficient() const { return frictionCoefficient_; }
         equivalentStressType equivalentStress() const
@@ -163,8 +156,23 @@ public:
         }
         bool frictionImplicit() const { return frictionImplicit_; }
 
-        //- Re-read after a change of the file (runTimeModifiable)
-        virtual bool read();
+
+        // Evolution
+
+            //- Stresses of the rheology in the momentum equation of
+            //  ddt(rho, U) form: add to the left-hand side as
+            //  UEqn -= divStress(U). Only call when active().
+            tmp<fvVectorMatrix> divStress(volVectorField& U) const;
+
+            //- After the PIMPLE loop: elastic strain update, rigid regions
+            void correct();
+
+            //- Largest factor by which the time step may change for the
+            //  rheology's stability limits (e.g. maxElasticCo); GREAT if none
+            scalar deltaTFactor() const;
+
+            //- Re-read after a change of the file (runTimeModifiable)
+            virtual bool read();
 };
 
 
