@@ -183,7 +183,9 @@ Insertion insertPoints(const SurfaceGeometry& g, const std::vector<SurfacePoint>
             ++faces;
         }
         if (faces != chain.size() + 2 * std::size_t(interior) - 2) {
-            throw std::logic_error("re-tiling: insertion into triangle " + std::to_string(t) + " lost faces");
+            throw std::logic_error("re-tiling: insertion into triangle " + std::to_string(t) + " lost faces: " +
+                                   std::to_string(faces) + " of " + std::to_string(chain.size() + 2 * interior - 2) +
+                                   ", finite " + std::to_string(cdt.number_of_faces()));
         }
     }
     return out;

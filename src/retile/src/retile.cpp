@@ -222,6 +222,8 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     result.boundaryCorners = int(boundary.corners.size());
 
     for (int step = 0; step < options.repulsionSteps; ++step) repulsionStep(g, points, movable, radius, options.damping);
+    for (std::size_t i = 0; i < points.size(); ++i)   // free candidates end strictly inside their triangle
+        if (movable[i]) where[i] = {PointLocation::inTriangle, points[i].triangle, 0};
 
     Insertion inserted = insertPoints(g, points, where);
     result.mergedCandidates = inserted.merged;

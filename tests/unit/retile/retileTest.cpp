@@ -1,0 +1,204 @@
+// Re-tiling end to end: vertex count, topology, distance to the input, angles,
+// fixed points, reproducibility and refused input.
+#include "crevasse/retile/quality.hpp"
+#include "crevasse/retile/retile.hpp"
+#include "crevasse/retile/surfaceDistance.hpp"
+#include "crevasse/surface/topology.hpp"
+#include "testSurfaces.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace crevasse;
+
+namespace {
+
+RetileResult retiled(const TriangleMesh& mesh, int n, std::uint64_t seed = 7) {
+    RetileOptions options;
+    options.vertices = n;
+    options.seed = seed;
+    return retileSurface(mesh, options);
+}
+
+void expectSameTopology(const TriangleMesh& in, const TriangleMesh& out) {
+    const TopologySummary a = topologySummary(in), b = topologySummary(out);
+    EXPECT_EQ(b.nonManifoldEdges, 0);
+    EXPECT_EQ(b.unusedPoints, 0);
+    EXPECT_EQ(b.eulerCharacteristic, a.eulerCharacteristic);
+    EXPECT_EQ(b.components, a.components);
+    EXPECT_EQ(b.boundaryLoops, a.boundaryLoops);
+    EXPECT_NO_THROW(validateRetileInput(out));   // 2-manifold, oriented, no zero-area triangle
+}
+
+}  // namespace
+
+TEST(Retile, SphereAt2000Vertices) {
+    const TriangleMesh sphere = test::unitSphere(40);
+    const RetileResult r = retiled(sphere, 2000);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 2000u);
+    expectSameTopology(sphere, r.mesh);
+    EXPECT_EQ(topologySummary(r.mesh).eulerCharacteristic, 2);
+    const double diag = boundingBoxDiagonal(sphere);
+    EXPECT_LE(maxVertexDistance(r.mesh, sphere), 1e-9 * diag);
+    const DistanceStatistics d = hausdorffDistance(r.mesh, sphere, 20000);
+    EXPECT_LT(d.hausdorff, 0.01 * diag);
+    const AngleStatistics angles = angleStatistics(r.mesh);
+    EXPECT_EQ(angles.degenerateTriangles, 0);
+    EXPECT_GT(angles.smallestAngle, 1.0);
+    EXPECT_GE(angles.fractionMinimumAtLeast20, 0.90);
+    // Chords of a convex surface: slightly less volume, but close.
+    EXPECT_NEAR(enclosedVolume(r.mesh) / enclosedVolume(sphere), 1.0, 0.02);
+    EXPECT_LT(enclosedVolume(r.mesh), enclosedVolume(sphere));
+}
+
+TEST(Retile, TorusKeepsGenusOne) {
+    const TriangleMesh torus = test::torus(48);
+    ASSERT_EQ(topologySummary(torus).eulerCharacteristic, 0);
+    const RetileResult r = retiled(torus, 1200);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 1200u);
+    expectSameTopology(torus, r.mesh);
+    const double diag = boundingBoxDiagonal(torus);
+    EXPECT_LE(maxVertexDistance(r.mesh, torus), 1e-9 * diag);
+    EXPECT_LT(hausdorffDistance(r.mesh, torus, 20000).hausdorff, 0.01 * diag);
+    EXPECT_GE(angleStatistics(r.mesh).fractionMinimumAtLeast20, 0.85);
+}
+
+TEST(Retile, OpenPatchKeepsItsBoundary) {
+    const TriangleMesh patch = test::wavyPatch(60);
+    const RetileResult r = retiled(patch, 600);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 600u);
+    EXPECT_EQ(r.boundaryCorners, 4);   // the square's corners
+    EXPECT_GT(r.boundaryCandidates, 40);
+    expectSameTopology(patch, r.mesh);
+    EXPECT_EQ(topologySummary(r.mesh).boundaryLoops, 1);
+    const double diag = boundingBoxDiagonal(patch);
+    EXPECT_LE(maxVertexDistance(r.mesh, patch), 1e-9 * diag);
+    EXPECT_LT(hausdorffDistance(r.mesh, patch, 20000).hausdorff, 0.01 * diag);
+    // Boundary vertices of the result lie on the square's sides, corners are kept exactly.
+    const EdgeTable edges = buildEdgeTable(r.mesh);
+    int boundaryVertices = 0, corners = 0;
+    std::vector<char> seen(r.mesh.points.size(), 0);
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        if (!edges.isBoundary(int(e))) continue;
+        for (int p : {edges.edges[e].a, edges.edges[e].b}) {
+            if (seen[p]++) continue;
+            ++boundaryVertices;
+            const Vec3& q = r.mesh.points[p];
+            const double toSide = std::min(1.0 - std::abs(q.x()), 1.0 - std::abs(q.y()));
+            EXPECT_LE(std::abs(toSide), 1e-12) << "boundary vertex " << p;
+            corners += std::abs(std::abs(q.x()) - 1.0) < 1e-15 && std::abs(std::abs(q.y()) - 1.0) < 1e-15;
+        }
+    }
+    EXPECT_EQ(corners, 4);
+    EXPECT_EQ(boundaryVertices, r.boundaryCandidates + r.boundaryCorners);
+    // The projected area (onto z = 0) is the square's, 4, up to the boundary chords (straight here).
+    double projected = 0;
+    for (const Triangle& t : r.mesh.triangles) {
+        const Vec3 &a = r.mesh.points[t[0]], &b = r.mesh.points[t[1]], &c = r.mesh.points[t[2]];
+        projected += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    }
+    EXPECT_NEAR(projected, 4.0, 1e-9);
+}
+
+TEST(Retile, FixedPointsBecomeVertices) {
+    const TriangleMesh sphere = test::unitSphere(30);
+    RetileOptions options;
+    options.vertices = 800;
+    options.seed = 3;
+    const SurfaceDistance onSphere(sphere);
+    for (int i = 0; i < 12; ++i) {
+        const double a = 0.5 * i, z = -0.9 + 0.15 * i;
+        options.fixedPoints.push_back(onSphere.closestPoint(Vec3(std::cos(a), std::sin(a), z)));
+    }
+    // A point exactly on an old vertex and one on an old edge.
+    const Triangle& t0 = sphere.triangles[100];
+    options.fixedPoints.push_back(sphere.points[t0[0]]);
+    options.fixedPoints.push_back(0.5 * (sphere.points[t0[1]] + sphere.points[t0[2]]));
+    const RetileResult r = retileSurface(sphere, options);
+    EXPECT_EQ(r.fixedPoints, 14);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 800u + 14u);
+    expectSameTopology(sphere, r.mesh);
+    for (const Vec3& f : options.fixedPoints) {
+        double nearest = std::numeric_limits<double>::max();
+        for (const Vec3& p : r.mesh.points) nearest = std::min(nearest, (p - f).norm());
+        EXPECT_LE(nearest, 1e-12) << f.transpose();
+    }
+}
+
+TEST(Retile, TwoComponentsStayTwo) {
+    TriangleMesh two = contourImplicit(
+        [](const Vec3& p) {
+            return std::min((p - Vec3(-1, 0, 0)).norm() - 0.7, (p - Vec3(1.2, 0, 0)).norm() - 0.3);
+        },
+        Vec3(-2, -1, -1), Vec3(2, 1, 1), Eigen::Vector3i(60, 30, 30));
+    ASSERT_EQ(topologySummary(two).components, 2);
+    const RetileResult r = retiled(two, 300);
+    EXPECT_EQ(r.mesh.points.size(), 300u);
+    expectSameTopology(two, r.mesh);
+}
+
+TEST(Retile, SameSeedSameResult) {
+    const TriangleMesh sphere = test::unitSphere(24);
+    const RetileResult a = retiled(sphere, 400, 11), b = retiled(sphere, 400, 11), c = retiled(sphere, 400, 12);
+    ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+    ASSERT_EQ(a.mesh.triangles, b.mesh.triangles);
+    for (std::size_t i = 0; i < a.mesh.points.size(); ++i) EXPECT_EQ(a.mesh.points[i], b.mesh.points[i]);
+    EXPECT_NE(a.mesh.points, c.mesh.points);
+}
+
+TEST(Retile, PointDataIsInterpolated) {
+    TriangleMesh sphere = test::unitSphere(20);
+    Field height = makeField(FieldKind::scalar, sphere.points.size());
+    for (std::size_t p = 0; p < sphere.points.size(); ++p) height.values[p] = 2.0 * sphere.points[p].z() + 1.0;
+    sphere.pointData["height"] = height;
+    Field id = makeField(FieldKind::scalar, sphere.triangles.size());
+    for (std::size_t t = 0; t < sphere.triangles.size(); ++t) id.values[t] = triangleCentre(sphere, int(t)).x();
+    sphere.triangleData["x"] = id;
+    const RetileResult r = retiled(sphere, 300);
+    ASSERT_EQ(r.mesh.pointData.at("height").values.size(), r.mesh.points.size());
+    for (std::size_t p = 0; p < r.mesh.points.size(); ++p)   // linear data: exact on the input's triangles
+        EXPECT_NEAR(r.mesh.pointData.at("height").values[p], 2.0 * r.mesh.points[p].z() + 1.0, 1e-12);
+    ASSERT_EQ(r.mesh.triangleData.at("x").values.size(), r.mesh.triangles.size());
+    for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t)
+        EXPECT_NEAR(r.mesh.triangleData.at("x").values[t], triangleCentre(r.mesh, int(t)).x(), 0.1);
+}
+
+TEST(RetileInput, NonManifoldEdgeIsNamed) {
+    TriangleMesh m;
+    m.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)};
+    m.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+    try {
+        retiled(m, 10);
+        FAIL() << "no error";
+    } catch (const RetileError& e) {
+        EXPECT_NE(std::string(e.what()).find("non-manifold edge (0 1)"), std::string::npos) << e.what();
+    }
+}
+
+TEST(RetileInput, BadInputIsRefused) {
+    const TriangleMesh sphere = test::unitSphere(12);
+    EXPECT_THROW(retiled(TriangleMesh{}, 10), RetileError);
+    EXPECT_THROW(retiled(sphere, 3), RetileError);
+    EXPECT_THROW(retiled(sphere, int(sphere.triangles.size()) * 11), RetileError);
+    TriangleMesh nan = sphere;
+    nan.points[5].y() = std::nan("");
+    try {
+        retiled(nan, 100);
+        FAIL() << "no error";
+    } catch (const RetileError& e) {
+        EXPECT_NE(std::string(e.what()).find("point 5"), std::string::npos) << e.what();
+    }
+    TriangleMesh flipped = sphere;
+    std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+    EXPECT_THROW(retiled(flipped, 100), RetileError);
+    RetileOptions far;
+    far.vertices = 100;
+    far.fixedPoints = {Vec3(5, 0, 0)};
+    EXPECT_THROW(retileSurface(sphere, far), RetileError);
+}
