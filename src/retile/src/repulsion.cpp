@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <algorithm>
 
 namespace crevasse::retile {
 
@@ -17,6 +18,41 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
     const double len2 = ab.squaredNorm();
     const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
     return (p - (a + s * ab)).norm();
+}
+
+// Push from the nearest boundary edge closer than r/2: (r - 2 delta) along the edge
+// triangle's inward direction, delta the distance to the edge (its mirror image's force).
+template <class Walls, class KeyOf>
+Vec3 wallForce(const SurfaceGeometry& g, const Walls& walls, const KeyOf& keyOf, const Eigen::Vector3i& cell,
+               const SurfacePoint& p, double radius) {
+    int nearest = -1;
+    double best = 0.5 * radius;
+    for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+                auto it = walls.find(keyOf(cell + Eigen::Vector3i(dx, dy, dz)));
+                if (it == walls.end()) continue;
+                for (int e : it->second) {
+                    const double d = distanceToSegment(p.position, g.mesh->points[g.edges.edges[e].a],
+                                                       g.mesh->points[g.edges.edges[e].b]);
+                    if (d < best || (d == best && nearest >= 0 && e < nearest)) {
+                        best = d;
+                        nearest = e;
+                    }
+                }
+            }
+    if (nearest < 0) return Vec3::Zero();
+    const int t = g.edges.edgeTriangles[nearest][0];
+    const Triangle& tri = g.mesh->triangles[t];
+    const int k = cornerOf(tri, g.edges.edges[nearest].a);
+    const bool forward = tri[(k + 1) % 3] == g.edges.edges[nearest].b;
+    const Vec3 along = (g.mesh->points[g.edges.edges[nearest].b] - g.mesh->points[g.edges.edges[nearest].a]) *
+                       (forward ? 1.0 : -1.0);
+    Vec3 inward = g.normals[t].cross(along);
+    const Vec3& n = g.normals[p.triangle];
+    inward -= inward.dot(n) * n;
+    const double len = inward.norm();
+    return len > 0 ? Vec3((radius - 2.0 * best) * inward / len) : Vec3::Zero();
 }
 
 }  // namespace
@@ -110,6 +146,20 @@ void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, 
     grid.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) grid[keyOf(cellOf(points[i].position))].push_back(int(i));
 
+    // Boundary edges repel like a mirror image of the point (a wall at the boundary), so
+    // free points keep clear of it instead of piling up on it. Each edge is listed in
+    // every cell its bounding box touches.
+    std::unordered_map<std::int64_t, std::vector<int>> walls;
+    for (std::size_t e = 0; e < g.edges.edges.size(); ++e) {
+        if (!g.edges.isBoundary(int(e))) continue;
+        const Vec3& a = g.mesh->points[g.edges.edges[e].a];
+        const Vec3& b = g.mesh->points[g.edges.edges[e].b];
+        const Eigen::Vector3i lo = cellOf(a.cwiseMin(b)), hi = cellOf(a.cwiseMax(b));
+        for (int x = lo.x(); x <= hi.x(); ++x)
+            for (int y = lo.y(); y <= hi.y(); ++y)
+                for (int z = lo.z(); z <= hi.z(); ++z) walls[keyOf(Eigen::Vector3i(x, y, z))].push_back(int(e));
+    }
+
     const double r2 = radius * radius;
     std::vector<Vec3> moves(points.size(), Vec3::Zero());
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -130,6 +180,7 @@ void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, 
                         force += (radius - d) * away / d;
                     }
                 }
+        force += wallForce(g, walls, keyOf, c, p, radius);
         moves[i] = damping * force;
     }
     for (std::size_t i = 0; i < points.size(); ++i)
