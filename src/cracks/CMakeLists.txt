@@ -1,0 +1,21 @@
+# Iben & O'Brien surface cracks (thesis 3.3): Eigen for the element algebra, CGAL only
+# for the nearest-crack distance (in src/crackDistance.cpp).
+find_package(CGAL REQUIRED)
+
+add_library(crevasseCracks
+    src/element.cpp
+    src/dictionary.cpp
+    src/parameters.cpp
+    src/crackSurface.cpp
+    src/output.cpp
+    src/crackDistance.cpp
+    src/testMeshes.cpp
+)
+target_include_directories(crevasseCracks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crevasseCracks PUBLIC crevasseSurface Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(crevasseCracks PRIVATE -Wall -Wextra)
+
+# The benchmark lives in bench/cracks; add it from here while bench/ has no CMakeLists of its own.
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/cracks/CMakeLists.txt AND NOT EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(${CMAKE_SOURCE_DIR}/bench/cracks ${CMAKE_BINARY_DIR}/bench/cracks)
+endif()

@@ -1,0 +1,189 @@
+// Surface cracks after Iben & O'Brien (2006), as the thesis (3.3) uses them.
+//
+// A CrackSurface owns a copy of the input mesh that it cuts: every triangle carries a
+// constant 2x2 stress in its own frame; per iteration the nodes whose separation tensor
+// exceeds their toughness go into a priority queue and up to eta of them are split, worst
+// first; then R relaxation steps move stress away from the new crack boundaries.
+//
+// Vertex split (3.3.2): the fracture plane through node i has the normal n+ (eigenvector
+// of zeta, projected into the node's tangent plane). It is cut against the node's link
+// (the edges opposite i); on each side the crossing closest to the crack direction is
+// used. The crossing snaps to an existing edge from i when the angle to it is below
+// snapAngle (boundarySnapAngle if that edge is a boundary or crack edge; snapping to a
+// boundary edge means the crack already runs there); a crossing on a boundary link edge
+// always snaps to its nearer end. Otherwise a vertex is inserted on the link edge and
+// both triangles of that edge are split; children inherit the stress rotated into their
+// frames (3.11). The new edges are marked as crack edges and every touched vertex is
+// re-separated: one copy per group of its triangles connected across non-crack edges.
+// So crack edges become pairs of coincident boundary edges, a crack that reaches another
+// crack or the mesh boundary separates the material there, and the mesh stays manifold.
+// An interior node needs two cuts (one per side), a boundary node (mesh boundary or
+// crack side) at least one; a node with fewer, or with fewer than two triangles, does not
+// split. Vertices that end a crack without being separated are the crack tips: they get
+// zeta' = zeta + alpha v* m(n+), v* = v+ - tau_i (3.12, 3.13), kept until the tip splits.
+//
+// Relaxation (3.14, 3.15): node forces F_n (sum of 3.8 over the node's triangles) are the
+// virtual displacement d_n = dt F_n (nodes do not move); each triangle's stress changes by
+// its Green-strain change, d eps_ab = 1/2 sum_i (grad_a b_i (D^T d_i)_b + (D^T d_i)_a grad_b b_i).
+//
+// Stability (3.16, 3.17): kappa_avg = clampFactor x mean of the largest singular values of
+// the input triangles' beta; every beta (input and split children) is capped at kappa_avg.
+//
+// Randomness: only the per-node toughness variation tau_i = tau (1 + v (2u - 1)), drawn
+// with mt19937_64(seed) for the input nodes in order and then for each inserted node; it
+// breaks the symmetry of regular meshes. Ties in the queue go to the lower node index.
+#pragma once
+
+#include "crevasse/cracks/element.hpp"
+#include "crevasse/cracks/parameters.hpp"
+#include "crevasse/surface/mesh.hpp"
+#include "crevasse/surface/topology.hpp"
+
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace crevasse::cracks {
+
+// The input cannot be cracked (broken mesh, missing stress field); message names the element.
+struct CrackInputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Cracks as geometry: one entry per crack point (the copies of a split node share it).
+struct CrackSet {
+    std::vector<Vec3> points;
+    struct Edge { int a = -1, b = -1, crackId = 0; };
+    std::vector<Edge> edges;
+    struct Tip { int point = -1; int crackId = 0; Mat3 boost = Mat3::Zero(); };
+    std::vector<Tip> tips;
+};
+
+struct CrackStatistics {
+    int iterations = 0;
+    int splits = 0;
+    int failedSplits = 0;       // queue entries that could not be split
+    int lastFailingNodes = 0;   // nodes above their toughness at the start of the last iteration
+    int maxFailingNodes = 0;    // the largest such count over all iterations
+};
+
+class CrackSurface {
+public:
+    // Validates the mesh (CrackInputError) and sets the element stresses from params.stress.
+    CrackSurface(const TriangleMesh& input, const CrackParameters& params);
+
+    // N_T iterations; each: up to eta splits, then R relaxation steps.
+    void run();
+    void iterate();
+    void relax(int steps);
+
+    // Re-cut crack edges given as geometry (a saved set, or tracked from a previous frame):
+    // crack points are matched to mesh vertices by position (all coincident copies), each
+    // crack edge whose end points are joined by a mesh edge is marked, then the vertices
+    // are separated. Tips are restored. Returns the number of crack edges that were not
+    // found in the mesh or could not be opened (a crack of one edge with no split node).
+    int applyCrackSet(const CrackSet& cracks, double tolerance = -1.0);
+    CrackSet crackSet() const;
+
+    // Inspection (tests, output).
+    int pointCount() const { return int(points_.size()); }
+    int triangleCount() const { return int(tris_.size()); }
+    const std::vector<Vec3>& points() const { return points_; }
+    const std::vector<Triangle>& triangles() const { return tris_; }
+    const std::vector<int>& pointOrigin() const { return origin_; }  // first copy of each point
+    Mat2 stress(int t) const;                         // in the element frame
+    Mat3 worldStress(int t) const;                    // E sigma E^T
+    const ElementFrame& frame(int t) const { return frames_[t]; }
+    const ElementOperator& elementOperator(int t) const { return ops_[t]; }
+    Mat3 separationTensor(int v) const;               // zeta at node v, with a tip's boost
+    double toughness(int v) const { return toughness_[v]; }
+    double kappaMax() const { return kappaMax_; }
+    bool isCrackEdge(int a, int b) const { return crackEdges_.count(EdgeKey(a, b)) > 0; }
+    // Crack edges by current vertex ids with their (merged, renumbered) crack id, sorted.
+    struct CrackEdge { int a, b, crackId; };
+    std::vector<CrackEdge> crackEdges() const;
+    int crackCount() const;
+    std::vector<int> tipVertices() const;
+    const CrackStatistics& statistics() const { return stats_; }
+    int countFailingNodes() const;
+    const CrackParameters& parameters() const { return params_; }
+
+    // The cut mesh with the input's fields carried along (point fields interpolated on new
+    // vertices, triangle fields copied from the parent triangle); no crack output fields.
+    TriangleMesh cutMesh() const;
+
+private:
+    struct Fan {
+        std::vector<int> tris;  // triangles around the node, counter-clockwise
+        std::vector<int> ring;  // ring[k], ring[k+1] are the other corners of tris[k]
+        bool closed = false;
+        bool valid = false;
+    };
+    struct Cut {
+        bool exists = false;
+        int vertex = -1;            // cut ends at this existing vertex, or
+        int edgeA = -1, edgeB = -1; // ... at a point inserted on this edge
+        double lambda = 0.0;
+    };
+    struct Tip { Mat3 boost = Mat3::Zero(); int crackId = 0; };
+    struct QueueEntry {
+        double value;
+        int vertex;
+        std::uint32_t version;
+        bool operator<(const QueueEntry& o) const {  // max-heap on value, then lower vertex
+            return value < o.value || (value == o.value && vertex > o.vertex);
+        }
+    };
+
+    // Set-up.
+    void validateInput(const TriangleMesh& input) const;
+    void setInitialStress(const TriangleMesh& input);
+    void updateElement(int t);
+    double drawToughness();
+
+    // Failure.
+    Mat3 rawSeparation(int v) const;
+    void computeAllSeparation(std::vector<Mat3>& zeta) const;
+
+    // Topology.
+    Fan orderedFan(int v) const;
+    Vec3 vertexNormal(const Fan& fan) const;
+    bool splitNode(int v, const PrincipalValue& failure, std::vector<int>& touched);
+    Cut findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir, double sideSign) const;
+    int insertOnEdge(int a, int b, double lambda, std::vector<int>& touched);
+    std::vector<int> separateVertex(int v, std::vector<int>& touched);
+    int edgeTriangleCount(int a, int b) const;
+    int findOrNewCrackId(int v);
+    int crackRoot(int id) const;
+    void mergeCracks(int a, int b);
+
+    CrackParameters params_;
+    std::vector<Vec3> points_;
+    std::vector<int> origin_;
+    std::vector<double> toughness_;
+    std::vector<Triangle> tris_;
+    std::vector<int> parent_;  // input triangle each triangle descends from
+    std::vector<ElementFrame> frames_;
+    std::vector<ElementOperator> ops_;
+    std::vector<Vec3> sigma_;  // xx xy yy in the element frame
+    std::vector<std::vector<int>> vertexTris_;
+    std::unordered_map<EdgeKey, int, EdgeKeyHash> crackEdges_;  // raw crack id
+    std::unordered_map<int, Tip> tips_;
+    mutable std::vector<int> crackParent_;  // union-find over raw crack ids
+    // Input point fields, carried to new vertices (interpolated) and copies.
+    std::vector<std::string> pointFieldNames_;
+    std::vector<FieldKind> pointFieldKinds_;
+    std::vector<std::vector<double>> pointFieldValues_;
+    TriangleMesh inputFields_;  // input triangle fields (copied by parent) and field kinds
+    std::vector<std::uint32_t> version_;
+    double kappaMax_ = 0.0;
+    std::mt19937_64 rng_;
+    CrackStatistics stats_;
+};
+
+// Uniform double in [0, 1) from the top 53 bits (portable across standard libraries).
+inline double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 9007199254740992.0); }
+
+}  // namespace crevasse::cracks

@@ -1,0 +1,73 @@
+// Parameters of the crack generator (thesis table 3.1) and how they are read from an
+// OpenFOAM-style dictionary:
+//
+//     stress                              // sigma: where the element stresses come from
+//     {
+//         type       isotropic;           // isotropic: sigma = c I (3.18)
+//         magnitude  1;                   //   c
+//         // type    directional;         // directional: sigma = c d_loc d_loc^T (3.19), d unit,
+//         // direction (1 0 0);           //   d_loc = d projected into the element frame
+//         // type    field;               // field: the input's per-triangle symmTensor,
+//         // field   stress;              //   rotated into each frame (3.20-3.22), times
+//         // scale   1;                   //   scale (point data is averaged if no triangle data)
+//     }
+//     toughness           0.02;   // tau   (> 0): a node fails when v+ of zeta exceeds it
+//     iterations          150;    // N_T   (>= 0)
+//     splitsPerIteration  6;      // eta   (>= 1)
+//     relaxationSteps     3;      // R     (>= 0)
+//     relaxationRate      0.005;  // dt    (>= 0)
+//     propagation         0.95;   // alpha in [0, 1]
+//     snapAngle           15;     // degrees: use an existing edge closer than this
+//     boundarySnapAngle   25;     // degrees: the same toward a boundary or crack edge
+//     clampFactor         8;      // c of kappa_avg = c mean(kappa_i) (3.16); 0 = no clamp
+//     toughnessVariation  0.05;   // tau_i = tau (1 + v (2u - 1)), u seeded uniform in [0, 1)
+//     seed                0;
+//     openWidth           0;      // > 0: move the two sides of every crack apart by this
+//
+// Defaults are the thesis author's presets (tau 0.02, alpha 0.95, 6 splits, rate 0.005,
+// 3 relaxation steps, 150 iterations). Node forces are stress times length, so tau is a
+// force: it must be chosen for the mesh spacing (v+ of a uniformly stretched interior
+// node is about stress x spacing).
+#pragma once
+
+#include "crevasse/cracks/dictionary.hpp"
+#include "crevasse/surface/mesh.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace crevasse::cracks {
+
+struct StressSource {
+    enum class Type { isotropic, directional, field } type = Type::isotropic;
+    double magnitude = 1.0;
+    Vec3 direction = Vec3::UnitX();  // unit vector (directional)
+    std::string fieldName = "stress";
+    double scale = 1.0;
+};
+
+struct CrackParameters {
+    StressSource stress;
+    double toughness = 0.02;
+    int iterations = 150;
+    int splitsPerIteration = 6;
+    int relaxationSteps = 3;
+    double relaxationRate = 0.005;
+    double propagation = 0.95;
+    double snapAngleDeg = 15.0;
+    double boundarySnapAngleDeg = 25.0;
+    double clampFactor = 8.0;
+    double toughnessVariation = 0.05;
+    std::uint64_t seed = 0;
+    double openWidth = 0.0;
+};
+
+// Throws std::invalid_argument naming the parameter when a value is out of range.
+void validate(const CrackParameters& p);
+
+// Reads a dictionary (missing keywords keep their defaults) and validates it; errors are
+// DictionaryError naming file, line and keyword.
+CrackParameters readParameters(const Dictionary& dict);
+CrackParameters readParametersFile(const std::string& path);
+
+}  // namespace crevasse::cracks

@@ -1,0 +1,852 @@
+#include "crevasse/cracks/crackSurface.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <set>
+#include <sstream>
+
+namespace crevasse::cracks {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Mat2 unpack(const Vec3& s) {
+    Mat2 m;
+    m << s(0), s(1), s(1), s(2);
+    return m;
+}
+
+Vec3 pack(const Mat2& m) { return Vec3(m(0, 0), 0.5 * (m(0, 1) + m(1, 0)), m(1, 1)); }
+
+Mat3 symmTensorAt(const Field& f, std::size_t i) {
+    const double* v = &f.values[i * 6];
+    Mat3 m;
+    m << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    return m;
+}
+
+std::string elementName(const char* what, int i) { return std::string(what) + " " + std::to_string(i); }
+
+double angleBetween(const Vec3& a, const Vec3& b) {
+    const double c = a.normalized().dot(b.normalized());
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / kPi;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Set-up
+
+CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& params)
+    : params_(params), rng_(params.seed) {
+    validate(params_);
+    validateInput(input);
+
+    points_ = input.points;
+    tris_ = input.triangles;
+    const int nP = int(points_.size()), nT = int(tris_.size());
+    origin_.resize(nP);
+    std::iota(origin_.begin(), origin_.end(), 0);
+    toughness_.resize(nP);
+    for (int v = 0; v < nP; ++v) toughness_[v] = drawToughness();
+    version_.assign(nP, 0);
+    parent_.resize(nT);
+    std::iota(parent_.begin(), parent_.end(), 0);
+
+    vertexTris_.assign(nP, {});
+    for (int t = 0; t < nT; ++t)
+        for (int c : tris_[t]) vertexTris_[c].push_back(t);
+
+    for (const auto& [name, field] : input.pointData) {
+        if (field.values.size() != std::size_t(nP) * field.components()) continue;
+        pointFieldNames_.push_back(name);
+        pointFieldKinds_.push_back(field.kind);
+        pointFieldValues_.push_back(field.values);
+    }
+    for (const auto& [name, field] : input.triangleData)
+        if (field.values.size() == std::size_t(nT) * field.components()) inputFields_.triangleData[name] = field;
+
+    // kappa_avg from the input triangles (3.16), then every operator is clamped to it.
+    frames_.resize(nT);
+    ops_.resize(nT);
+    double kappaSum = 0.0;
+    for (int t = 0; t < nT; ++t) {
+        const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
+        frames_[t] = makeFrame(p);
+        kappaSum += largestSingularValue(barycentricMatrix(frames_[t].local));
+    }
+    kappaMax_ = params_.clampFactor > 0.0 ? params_.clampFactor * kappaSum / nT : 0.0;
+    for (int t = 0; t < nT; ++t) updateElement(t);
+
+    sigma_.assign(nT, Vec3::Zero());
+    setInitialStress(input);
+}
+
+double CrackSurface::drawToughness() {
+    const double u = uniform01(rng_);
+    return params_.toughness * (1.0 + params_.toughnessVariation * (2.0 * u - 1.0));
+}
+
+void CrackSurface::validateInput(const TriangleMesh& mesh) const {
+    const int nP = int(mesh.points.size());
+    if (mesh.triangles.empty()) throw CrackInputError("broken mesh: it has no triangles");
+    for (int v = 0; v < nP; ++v)
+        if (!mesh.points[v].allFinite()) throw CrackInputError("broken mesh: " + elementName("point", v) + " is not finite");
+    const double diag = boundingBoxDiagonal(mesh);
+    for (int t = 0; t < int(mesh.triangles.size()); ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        for (int c : tri)
+            if (c < 0 || c >= nP)
+                throw CrackInputError("broken mesh: " + elementName("triangle", t) + " refers to point " +
+                                      std::to_string(c) + " of " + std::to_string(nP));
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+            throw CrackInputError("broken mesh: " + elementName("triangle", t) + " repeats a corner");
+        if (!(triangleArea(mesh, t) > 1e-14 * diag * diag))
+            throw CrackInputError("broken mesh: " + elementName("triangle", t) + " is degenerate (zero area)");
+    }
+    const EdgeTable edges = buildEdgeTable(mesh);
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        const auto& ts = edges.edgeTriangles[e];
+        const std::string name = "edge (" + std::to_string(edges.edges[e].a) + ", " + std::to_string(edges.edges[e].b) + ")";
+        if (ts.size() > 2)
+            throw CrackInputError("broken mesh: " + name + " is shared by " + std::to_string(ts.size()) +
+                                  " triangles (non-manifold)");
+        if (ts.size() == 2) {
+            // Consistent orientation: the two triangles run through the edge in opposite directions.
+            auto runsForward = [&](int t) {
+                const Triangle& tri = mesh.triangles[t];
+                for (int k = 0; k < 3; ++k)
+                    if (tri[k] == edges.edges[e].a && tri[(k + 1) % 3] == edges.edges[e].b) return true;
+                return false;
+            };
+            if (runsForward(ts[0]) == runsForward(ts[1]))
+                throw CrackInputError("broken mesh: triangles " + std::to_string(ts[0]) + " and " + std::to_string(ts[1]) +
+                                      " are oriented inconsistently across " + name);
+        }
+    }
+    // Non-manifold vertices: the triangles around a point must form one fan.
+    const auto around = pointTriangles(mesh);
+    for (int v = 0; v < nP; ++v) {
+        const auto& ts = around[v];
+        if (ts.size() < 2) continue;
+        std::vector<int> group(ts.size());
+        std::iota(group.begin(), group.end(), 0);
+        auto find = [&](int i) {
+            while (group[i] != i) i = group[i] = group[group[i]];
+            return i;
+        };
+        for (std::size_t i = 0; i < ts.size(); ++i)
+            for (std::size_t j = i + 1; j < ts.size(); ++j) {
+                int shared = 0;
+                for (int a : mesh.triangles[ts[i]])
+                    for (int b : mesh.triangles[ts[j]])
+                        if (a == b) ++shared;
+                if (shared >= 2) group[find(int(i))] = find(int(j));
+            }
+        for (std::size_t i = 1; i < ts.size(); ++i)
+            if (find(int(i)) != find(0))
+                throw CrackInputError("broken mesh: " + elementName("point", v) +
+                                      " joins separate fans of triangles (non-manifold vertex)");
+    }
+}
+
+void CrackSurface::setInitialStress(const TriangleMesh& input) {
+    const StressSource& s = params_.stress;
+    const int nT = int(tris_.size());
+    if (s.type == StressSource::Type::isotropic) {
+        for (int t = 0; t < nT; ++t) sigma_[t] = pack(s.magnitude * Mat2::Identity());
+    } else if (s.type == StressSource::Type::directional) {
+        for (int t = 0; t < nT; ++t) {
+            const Vec2 d(s.direction.dot(frames_[t].u), s.direction.dot(frames_[t].v));
+            sigma_[t] = pack(s.magnitude * d * d.transpose());
+        }
+    } else {
+        auto tri = input.triangleData.find(s.fieldName);
+        auto pnt = input.pointData.find(s.fieldName);
+        const bool onTriangles = tri != input.triangleData.end() && tri->second.kind == FieldKind::symmTensor &&
+                                 tri->second.values.size() == std::size_t(nT) * 6;
+        const bool onPoints = pnt != input.pointData.end() && pnt->second.kind == FieldKind::symmTensor &&
+                              pnt->second.values.size() == input.points.size() * 6;
+        if (!onTriangles && !onPoints)
+            throw CrackInputError("stress type field: the input has no symmetric-tensor field '" + s.fieldName +
+                                  "' on its triangles or points");
+        for (int t = 0; t < nT; ++t) {
+            Mat3 xi;
+            if (onTriangles) {
+                xi = symmTensorAt(tri->second, t);
+            } else {
+                xi.setZero();
+                for (int c : tris_[t]) xi += symmTensorAt(pnt->second, c) / 3.0;
+            }
+            if (!xi.allFinite())
+                throw CrackInputError("stress field '" + s.fieldName + "' is not finite at " +
+                                      elementName(onTriangles ? "triangle" : "a corner of triangle", t));
+            sigma_[t] = pack(s.scale * toFrame(xi, frames_[t]));
+        }
+    }
+}
+
+void CrackSurface::updateElement(int t) {
+    const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
+    frames_[t] = makeFrame(p);
+    ops_[t] = makeOperator(p, frames_[t], kappaMax_);
+}
+
+Mat2 CrackSurface::stress(int t) const { return unpack(sigma_[t]); }
+Mat3 CrackSurface::worldStress(int t) const { return toWorld(stress(t), frames_[t]); }
+
+// ---------------------------------------------------------------------------------------
+// Failure
+
+namespace {
+
+// Force of one element on its corner c (3.8) for the stress `s`.
+inline Vec3 cornerForce(const ElementOperator& op, const Mat2& s, int c) {
+    return -op.area * (op.toWorld * (s * op.gradients.row(c).transpose()));
+}
+
+}  // namespace
+
+Mat3 CrackSurface::rawSeparation(int v) const {
+    SeparationSums sums;
+    for (int t : vertexTris_[v]) {
+        const int c = cornerOf(tris_[t], v);
+        const StressParts parts = splitStress(stress(t));
+        sums.add(cornerForce(ops_[t], parts.tensile, c), cornerForce(ops_[t], parts.compressive, c));
+    }
+    return sums.tensor();
+}
+
+Mat3 CrackSurface::separationTensor(int v) const {
+    Mat3 zeta = rawSeparation(v);
+    auto it = tips_.find(v);
+    if (it != tips_.end()) zeta += it->second.boost;
+    return zeta;
+}
+
+void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
+    const int nP = int(points_.size());
+    std::vector<SeparationSums> sums(nP);
+    for (int t = 0; t < int(tris_.size()); ++t) {
+        const StressParts parts = splitStress(stress(t));
+        for (int c = 0; c < 3; ++c)
+            sums[tris_[t][c]].add(cornerForce(ops_[t], parts.tensile, c), cornerForce(ops_[t], parts.compressive, c));
+    }
+    zeta.resize(nP);
+    for (int v = 0; v < nP; ++v) zeta[v] = sums[v].tensor();
+    for (const auto& [v, tip] : tips_) zeta[v] += tip.boost;
+}
+
+int CrackSurface::countFailingNodes() const {
+    std::vector<Mat3> zeta;
+    computeAllSeparation(zeta);
+    int count = 0;
+    for (int v = 0; v < int(points_.size()); ++v) {
+        if (vertexTris_[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
+        if (largestEigen(zeta[v]).value > toughness_[v]) ++count;
+    }
+    return count;
+}
+
+// ---------------------------------------------------------------------------------------
+// Iteration
+
+void CrackSurface::run() {
+    for (int i = 0; i < params_.iterations; ++i) iterate();
+}
+
+void CrackSurface::iterate() {
+    std::vector<Mat3> zeta;
+    computeAllSeparation(zeta);
+    std::priority_queue<QueueEntry> queue;
+    int failing = 0;
+    for (int v = 0; v < int(points_.size()); ++v) {
+        // A node fails only with at least two incident triangles.
+        if (vertexTris_[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
+        const PrincipalValue pv = largestEigen(zeta[v]);
+        if (pv.value > toughness_[v]) {
+            queue.push({pv.value, v, version_[v]});
+            ++failing;
+        }
+    }
+    stats_.lastFailingNodes = failing;
+    stats_.maxFailingNodes = std::max(stats_.maxFailingNodes, failing);
+
+    std::vector<char> gaveUp(points_.size(), 0);
+    std::vector<int> touched;
+    int splits = 0;
+    while (splits < params_.splitsPerIteration && !queue.empty()) {
+        const QueueEntry e = queue.top();
+        queue.pop();
+        if (e.version != version_[e.vertex] || gaveUp[e.vertex]) continue;
+        const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
+        if (!(pv.value > toughness_[e.vertex])) continue;
+        touched.clear();
+        if (!splitNode(e.vertex, pv, touched)) {
+            gaveUp[e.vertex] = 1;
+            ++stats_.failedSplits;
+            continue;
+        }
+        ++splits;
+        ++stats_.splits;
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+        gaveUp.resize(points_.size(), 0);
+        version_.resize(points_.size(), 0);
+        for (int w : touched) {
+            ++version_[w];
+            gaveUp[w] = 0;
+            if (vertexTris_[w].size() < 2) continue;
+            const Mat3 z = separationTensor(w);
+            if (largestEigenBound(z) <= toughness_[w]) continue;
+            const PrincipalValue p = largestEigen(z);
+            if (p.value > toughness_[w]) queue.push({p.value, w, version_[w]});
+        }
+    }
+    relax(params_.relaxationSteps);
+    ++stats_.iterations;
+}
+
+void CrackSurface::relax(int steps) {
+    if (steps <= 0 || params_.relaxationRate == 0.0) return;
+    const int nP = int(points_.size()), nT = int(tris_.size());
+    const double dt = params_.relaxationRate;
+    std::vector<Vec3> force(nP, Vec3::Zero()), next(nP, Vec3::Zero());
+    for (int t = 0; t < nT; ++t) {
+        const Mat2 s = stress(t);
+        for (int c = 0; c < 3; ++c) force[tris_[t][c]] += cornerForce(ops_[t], s, c);
+    }
+    for (int step = 0; step < steps; ++step) {
+        const bool last = step + 1 == steps;
+        if (!last) std::fill(next.begin(), next.end(), Vec3::Zero());
+        for (int t = 0; t < nT; ++t) {
+            const ElementOperator& op = ops_[t];
+            const Triangle& tri = tris_[t];
+            // Green-strain change for the virtual displacements d_i = dt F_i (3.14, 3.15).
+            Mat2 dEps = Mat2::Zero();
+            for (int c = 0; c < 3; ++c) {
+                const Vec2 dLocal = op.toWorld.transpose() * (dt * force[tri[c]]);
+                dEps += op.gradients.row(c).transpose() * dLocal.transpose();
+            }
+            Vec3& s = sigma_[t];
+            s(0) += dEps(0, 0);
+            s(1) += 0.5 * (dEps(0, 1) + dEps(1, 0));
+            s(2) += dEps(1, 1);
+            if (!last) {
+                const Mat2 sm = unpack(s);
+                for (int c = 0; c < 3; ++c) next[tri[c]] += cornerForce(op, sm, c);
+            }
+        }
+        if (!last) force.swap(next);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Topology
+
+CrackSurface::Fan CrackSurface::orderedFan(int v) const {
+    Fan fan;
+    const auto& ts = vertexTris_[v];
+    const int m = int(ts.size());
+    if (m == 0) return fan;
+    std::vector<int> a(m), b(m);
+    for (int i = 0; i < m; ++i) {
+        const Triangle& tri = tris_[ts[i]];
+        const int c = cornerOf(tri, v);
+        a[i] = tri[(c + 1) % 3];
+        b[i] = tri[(c + 2) % 3];
+    }
+    // An open fan starts at the triangle whose edge (v, a) has no triangle before it.
+    int start = -1, starts = 0;
+    for (int i = 0; i < m; ++i) {
+        bool hasPrev = false;
+        for (int j = 0; j < m; ++j) hasPrev = hasPrev || (j != i && b[j] == a[i]);
+        if (!hasPrev) {
+            ++starts;
+            if (start < 0) start = i;
+        }
+    }
+    if (starts > 1) return fan;
+    fan.closed = starts == 0;
+    if (fan.closed) start = int(std::min_element(ts.begin(), ts.end()) - ts.begin());
+    std::vector<char> used(m, 0);
+    int cur = start;
+    fan.ring.push_back(a[cur]);
+    while (true) {
+        used[cur] = 1;
+        fan.tris.push_back(ts[cur]);
+        fan.ring.push_back(b[cur]);
+        int nxt = -1;
+        for (int j = 0; j < m; ++j)
+            if (!used[j] && a[j] == b[cur]) nxt = j;
+        if (nxt < 0) break;
+        cur = nxt;
+    }
+    if (int(fan.tris.size()) != m) return fan;
+    if (fan.closed) {
+        if (fan.ring.back() != fan.ring.front()) return fan;
+        fan.ring.pop_back();
+    }
+    fan.valid = true;
+    return fan;
+}
+
+Vec3 CrackSurface::vertexNormal(const Fan& fan) const {
+    Vec3 n = Vec3::Zero();
+    for (int t : fan.tris) n += frames_[t].area * frames_[t].n;
+    return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::UnitZ();
+}
+
+int CrackSurface::edgeTriangleCount(int a, int b) const {
+    int count = 0;
+    for (int t : vertexTris_[a]) count += cornerOf(tris_[t], b) >= 0;
+    return count;
+}
+
+CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir,
+                                        double sideSign) const {
+    const Vec3& P = points_[v];
+    const int m = int(fan.tris.size());
+    const int ringSize = int(fan.ring.size());
+    double longest = 0.0;
+    std::vector<double> s(ringSize);
+    for (int j = 0; j < ringSize; ++j) {
+        s[j] = planeNormal.dot(points_[fan.ring[j]] - P);
+        longest = std::max(longest, (points_[fan.ring[j]] - P).norm());
+    }
+    const double eps = 1e-12 * longest;
+
+    // Candidate crossings of the plane with the link; keep the one closest to the crack direction.
+    const double minScore = std::cos(80.0 * kPi / 180.0);
+    double bestScore = minScore;
+    int bestVertex = -1, bestEdge = -1;
+    double bestLambda = 0.0;
+    for (int j = 0; j < ringSize; ++j) {
+        if (std::abs(s[j]) > eps) continue;
+        const Vec3 d = points_[fan.ring[j]] - P;
+        const double score = sideSign * crackDir.dot(d) / d.norm();
+        if (score > bestScore) { bestScore = score; bestVertex = j; bestEdge = -1; }
+    }
+    for (int k = 0; k < m; ++k) {
+        const int ja = k, jb = fan.closed ? (k + 1) % m : k + 1;
+        if (!((s[ja] > eps && s[jb] < -eps) || (s[ja] < -eps && s[jb] > eps))) continue;
+        const double lambda = s[ja] / (s[ja] - s[jb]);
+        const Vec3 q = points_[fan.ring[ja]] + lambda * (points_[fan.ring[jb]] - points_[fan.ring[ja]]);
+        const Vec3 d = q - P;
+        if (!(d.norm() > 0)) continue;
+        const double score = sideSign * crackDir.dot(d) / d.norm();
+        if (score > bestScore) { bestScore = score; bestVertex = -1; bestEdge = k; bestLambda = lambda; }
+    }
+
+    auto boundarySpoke = [&](int j) { return !fan.closed && (j == 0 || j == ringSize - 1); };
+    // Ending at ring vertex j: no cut if the spoke (v, ring[j]) is already a boundary.
+    auto endAt = [&](int j) {
+        Cut cut;
+        if (boundarySpoke(j)) return cut;
+        cut.exists = true;
+        cut.vertex = fan.ring[j];
+        return cut;
+    };
+    if (bestVertex >= 0) return endAt(bestVertex);
+    if (bestEdge < 0) return Cut{};
+
+    const int ja = bestEdge, jb = fan.closed ? (bestEdge + 1) % m : bestEdge + 1;
+    const int a = fan.ring[ja], b = fan.ring[jb];
+    const Vec3 q = points_[a] + bestLambda * (points_[b] - points_[a]);
+    const double thetaA = angleBetween(q - P, points_[a] - P), thetaB = angleBetween(q - P, points_[b] - P);
+    // A crossing on a boundary link edge ends at the nearer corner (the crack joins there).
+    if (edgeTriangleCount(a, b) < 2) return endAt(thetaA <= thetaB ? ja : jb);
+    const double tolA = boundarySpoke(ja) ? params_.boundarySnapAngleDeg : params_.snapAngleDeg;
+    const double tolB = boundarySpoke(jb) ? params_.boundarySnapAngleDeg : params_.snapAngleDeg;
+    const bool snapA = thetaA < tolA || bestLambda < 0.02, snapB = thetaB < tolB || bestLambda > 0.98;
+    if (snapA && (!snapB || thetaA <= thetaB)) return endAt(ja);
+    if (snapB) return endAt(jb);
+    Cut cut;
+    cut.exists = true;
+    cut.edgeA = a;
+    cut.edgeB = b;
+    cut.lambda = bestLambda;
+    return cut;
+}
+
+int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {
+    const int q = int(points_.size());
+    points_.push_back((1.0 - lambda) * points_[a] + lambda * points_[b]);
+    origin_.push_back(q);
+    toughness_.push_back(drawToughness());
+    version_.push_back(0);
+    vertexTris_.emplace_back();
+    for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
+        std::vector<double>& values = pointFieldValues_[f];
+        const int n = componentCount(pointFieldKinds_[f]);
+        for (int k = 0; k < n; ++k)
+            values.push_back((1.0 - lambda) * values[std::size_t(a) * n + k] + lambda * values[std::size_t(b) * n + k]);
+    }
+
+    std::vector<int> onEdge;
+    for (int t : vertexTris_[a])
+        if (cornerOf(tris_[t], b) >= 0) onEdge.push_back(t);
+    for (int t : onEdge) {
+        const Triangle tri = tris_[t];
+        int k = 0;
+        while (!((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))) ++k;
+        const int e0 = tri[k], e1 = tri[(k + 1) % 3], o = tri[(k + 2) % 3];
+        const ElementFrame parentFrame = frames_[t];
+        const Mat2 parentStress = stress(t);
+        const int t2 = int(tris_.size());
+        tris_[t] = {e0, q, o};
+        tris_.push_back({q, e1, o});
+        parent_.push_back(parent_[t]);
+        frames_.emplace_back();
+        ops_.emplace_back();
+        sigma_.emplace_back();
+        for (int child : {t, t2}) {
+            updateElement(child);
+            sigma_[child] = pack(rotateIntoChild(parentStress, parentFrame, frames_[child]));
+        }
+        std::replace(vertexTris_[e1].begin(), vertexTris_[e1].end(), t, t2);
+        vertexTris_[o].push_back(t2);
+        vertexTris_[q].push_back(t);
+        vertexTris_[q].push_back(t2);
+        touched.insert(touched.end(), {e0, e1, o, q});
+    }
+    return q;
+}
+
+std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) {
+    const std::vector<int> ts = vertexTris_[v];
+    const int m = int(ts.size());
+    touched.push_back(v);
+    if (m < 2) return {v};
+    std::vector<std::array<int, 2>> others(m);
+    for (int i = 0; i < m; ++i) {
+        const Triangle& tri = tris_[ts[i]];
+        const int c = cornerOf(tri, v);
+        others[i] = {tri[(c + 1) % 3], tri[(c + 2) % 3]};
+    }
+    std::vector<int> group(m);
+    std::iota(group.begin(), group.end(), 0);
+    auto find = [&](int i) {
+        while (group[i] != i) i = group[i] = group[group[i]];
+        return i;
+    };
+    for (int i = 0; i < m; ++i)
+        for (int j = i + 1; j < m; ++j)
+            for (int w : others[i])
+                if ((others[j][0] == w || others[j][1] == w) && !crackEdges_.count(EdgeKey(v, w)))
+                    group[find(i)] = find(j);
+
+    // Groups in order of their smallest triangle index; the first keeps v.
+    std::map<int, std::vector<int>> byRoot;  // root -> member positions
+    for (int i = 0; i < m; ++i) byRoot[find(i)].push_back(i);
+    if (byRoot.size() == 1) return {v};
+    std::vector<std::vector<int>> groups;
+    for (auto& [root, members] : byRoot) groups.push_back(members);
+    std::sort(groups.begin(), groups.end(), [&](const std::vector<int>& x, const std::vector<int>& y) {
+        int mx = ts[x[0]], my = ts[y[0]];
+        for (int i : x) mx = std::min(mx, ts[i]);
+        for (int i : y) my = std::min(my, ts[i]);
+        return mx < my;
+    });
+
+    std::vector<int> copies{v};
+    std::vector<int> keep;
+    for (int i : groups[0]) keep.push_back(ts[i]);
+    for (std::size_t g = 1; g < groups.size(); ++g) {
+        const int nv = int(points_.size());
+        points_.push_back(points_[v]);
+        origin_.push_back(origin_[v]);
+        toughness_.push_back(toughness_[v]);
+        version_.push_back(0);
+        vertexTris_.emplace_back();
+        for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
+            std::vector<double>& values = pointFieldValues_[f];
+            const int n = componentCount(pointFieldKinds_[f]);
+            for (int k = 0; k < n; ++k) values.push_back(values[std::size_t(v) * n + k]);
+        }
+        for (int i : groups[g]) {
+            const int t = ts[i];
+            tris_[t][cornerOf(tris_[t], v)] = nv;
+            vertexTris_[nv].push_back(t);
+            for (int w : others[i]) {
+                auto it = crackEdges_.find(EdgeKey(v, w));
+                if (it != crackEdges_.end()) crackEdges_[EdgeKey(nv, w)] = it->second;
+            }
+        }
+        copies.push_back(nv);
+        touched.push_back(nv);
+    }
+    vertexTris_[v] = keep;
+    // Crack edges (v, w) whose triangles all moved to copies no longer exist.
+    for (int i = 0; i < m; ++i)
+        for (int w : others[i]) {
+            auto it = crackEdges_.find(EdgeKey(v, w));
+            if (it != crackEdges_.end() && edgeTriangleCount(v, w) == 0) crackEdges_.erase(it);
+        }
+    tips_.erase(v);
+    return copies;
+}
+
+int CrackSurface::crackRoot(int id) const {
+    while (crackParent_[id] != id) id = crackParent_[id] = crackParent_[crackParent_[id]];
+    return id;
+}
+
+void CrackSurface::mergeCracks(int a, int b) {
+    a = crackRoot(a);
+    b = crackRoot(b);
+    if (a != b) crackParent_[std::max(a, b)] = std::min(a, b);
+}
+
+int CrackSurface::findOrNewCrackId(int v) {
+    auto tip = tips_.find(v);
+    if (tip != tips_.end()) return crackRoot(tip->second.crackId);
+    int id = -1;
+    for (int t : vertexTris_[v]) {
+        const Triangle& tri = tris_[t];
+        for (int w : tri) {
+            if (w == v) continue;
+            auto it = crackEdges_.find(EdgeKey(v, w));
+            if (it != crackEdges_.end()) id = id < 0 ? crackRoot(it->second) : std::min(id, crackRoot(it->second));
+        }
+    }
+    if (id >= 0) return id;
+    crackParent_.push_back(int(crackParent_.size()));
+    return int(crackParent_.size()) - 1;
+}
+
+bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<int>& touched) {
+    const Fan fan = orderedFan(v);
+    if (!fan.valid || fan.tris.size() < 2) return false;
+    const Vec3 N = vertexNormal(fan);
+    Vec3 planeNormal = failure.direction - failure.direction.dot(N) * N;
+    if (planeNormal.norm() < 1e-3) return false;
+    planeNormal.normalize();
+    const Vec3 crackDir = N.cross(planeNormal);
+
+    const Cut cuts[2] = {findCut(v, fan, planeNormal, crackDir, +1.0), findCut(v, fan, planeNormal, crackDir, -1.0)};
+    const int cutCount = int(cuts[0].exists) + int(cuts[1].exists);
+    if (cutCount < (fan.closed ? 2 : 1)) return false;
+    if (cuts[0].exists && cuts[1].exists && cuts[0].vertex >= 0 && cuts[0].vertex == cuts[1].vertex) return false;
+
+    const double excess = failure.value - toughness_[v];
+    const int crackId = findOrNewCrackId(v);
+    std::vector<int> ends;
+    for (const Cut& cut : cuts) {
+        if (!cut.exists) continue;
+        const int w = cut.vertex >= 0 ? cut.vertex : insertOnEdge(cut.edgeA, cut.edgeB, cut.lambda, touched);
+        // A crack that reaches another crack (or that crack's tip) joins it.
+        auto tip = tips_.find(w);
+        if (tip != tips_.end()) mergeCracks(crackId, tip->second.crackId);
+        for (int t : vertexTris_[w])
+            for (int x : tris_[t]) {
+                auto it = crackEdges_.find(EdgeKey(w, x));
+                if (it != crackEdges_.end()) mergeCracks(crackId, it->second);
+            }
+        crackEdges_[EdgeKey(v, w)] = crackId;
+        ends.push_back(w);
+    }
+    for (int t : vertexTris_[v])
+        for (int x : tris_[t]) touched.push_back(x);
+
+    const std::vector<int> copies = separateVertex(v, touched);
+    for (int w : ends) {
+        const std::vector<int> wCopies = separateVertex(w, touched);
+        if (wCopies.size() == 1) {
+            Tip& tip = tips_[w];
+            tip.boost += params_.propagation * std::max(0.0, excess) * planeNormal * planeNormal.transpose();
+            tip.crackId = crackId;
+        }
+    }
+    // Edges marked but still between two triangles (no separation happened) are not cracks.
+    bool opened = copies.size() > 1;
+    for (int w : ends)
+        for (int c : copies) {
+            auto it = crackEdges_.find(EdgeKey(c, w));
+            if (it != crackEdges_.end() && edgeTriangleCount(c, w) >= 2) crackEdges_.erase(it);
+        }
+    return opened;
+}
+
+// ---------------------------------------------------------------------------------------
+// Crack sets
+
+std::vector<CrackSurface::CrackEdge> CrackSurface::crackEdges() const {
+    std::vector<CrackEdge> out;
+    for (const auto& [key, id] : crackEdges_) out.push_back({key.a, key.b, crackRoot(id)});
+    std::sort(out.begin(), out.end(), [](const CrackEdge& x, const CrackEdge& y) {
+        return x.a < y.a || (x.a == y.a && x.b < y.b);
+    });
+    std::map<int, int> renumber;
+    for (CrackEdge& e : out) {
+        auto it = renumber.emplace(e.crackId, int(renumber.size())).first;
+        e.crackId = it->second;
+    }
+    return out;
+}
+
+int CrackSurface::crackCount() const {
+    std::set<int> roots;
+    for (const auto& [key, id] : crackEdges_) roots.insert(crackRoot(id));
+    return int(roots.size());
+}
+
+std::vector<int> CrackSurface::tipVertices() const {
+    std::vector<int> out;
+    for (const auto& [v, tip] : tips_) out.push_back(v);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+CrackSet CrackSurface::crackSet() const {
+    CrackSet set;
+    const std::vector<CrackEdge> edges = crackEdges();
+    std::map<int, int> pointIndex;  // origin -> crack point (numbered below, by origin)
+    auto pointOf = [&](int v) { pointIndex.emplace(origin_[v], -1); };
+    std::set<std::array<int, 3>> unique;  // (origin a, origin b, id)
+    for (const CrackEdge& e : edges) {
+        int a = origin_[e.a], b = origin_[e.b];
+        if (a > b) std::swap(a, b);
+        unique.insert({a, b, e.crackId});
+        pointOf(e.a);
+        pointOf(e.b);
+    }
+    for (const auto& [v, tip] : tips_) pointOf(v);
+    for (auto& [o, index] : pointIndex) {
+        index = int(set.points.size());
+        set.points.push_back(points_[o]);
+    }
+    std::set<std::pair<int, int>> seenPairs;
+    for (const auto& u : unique) {
+        if (!seenPairs.insert({u[0], u[1]}).second) continue;
+        set.edges.push_back({pointIndex[u[0]], pointIndex[u[1]], u[2]});
+    }
+    // Renumbered id of a raw crack id: via any edge with that root.
+    std::map<int, int> rootToId;
+    for (const auto& [key, id] : crackEdges_) rootToId[crackRoot(id)] = -1;
+    {
+        std::vector<CrackEdge> raw;
+        for (const auto& [key, id] : crackEdges_) raw.push_back({key.a, key.b, crackRoot(id)});
+        std::sort(raw.begin(), raw.end(), [](const CrackEdge& x, const CrackEdge& y) {
+            return x.a < y.a || (x.a == y.a && x.b < y.b);
+        });
+        int next = 0;
+        for (const CrackEdge& e : raw)
+            if (rootToId[e.crackId] < 0) rootToId[e.crackId] = next++;
+    }
+    for (int v : tipVertices()) {
+        const Tip& tip = tips_.at(v);
+        const int root = crackRoot(tip.crackId);
+        auto it = rootToId.find(root);
+        set.tips.push_back({pointIndex[origin_[v]], it != rootToId.end() ? it->second : int(rootToId.size()), tip.boost});
+    }
+    return set;
+}
+
+int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
+    if (tolerance < 0) {
+        Vec3 mn = Vec3::Constant(1e300), mx = Vec3::Constant(-1e300);
+        for (const Vec3& p : points_) { mn = mn.cwiseMin(p); mx = mx.cwiseMax(p); }
+        tolerance = 1e-9 * std::max((mx - mn).norm(), 1e-300);
+    }
+    // Hash grid of the mesh points with cells larger than the tolerance.
+    const double cell = 4.0 * tolerance;
+    auto keyOf = [&](const Vec3& p) {
+        return std::array<long long, 3>{(long long)std::floor(p.x() / cell), (long long)std::floor(p.y() / cell),
+                                        (long long)std::floor(p.z() / cell)};
+    };
+    std::map<std::array<long long, 3>, std::vector<int>> grid;
+    for (int v = 0; v < int(points_.size()); ++v) grid[keyOf(points_[v])].push_back(v);
+    std::vector<std::vector<int>> matches(cracks.points.size());
+    for (std::size_t i = 0; i < cracks.points.size(); ++i) {
+        const auto k = keyOf(cracks.points[i]);
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy)
+                for (long long dz = -1; dz <= 1; ++dz) {
+                    auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+                    if (it == grid.end()) continue;
+                    for (int v : it->second)
+                        if ((points_[v] - cracks.points[i]).norm() <= tolerance) matches[i].push_back(v);
+                }
+        std::sort(matches[i].begin(), matches[i].end());
+    }
+
+    std::map<int, int> idMap;  // crack id in the set -> raw id here
+    auto rawId = [&](int setId) {
+        auto it = idMap.find(setId);
+        if (it != idMap.end()) return it->second;
+        crackParent_.push_back(int(crackParent_.size()));
+        return idMap[setId] = int(crackParent_.size()) - 1;
+    };
+    int missing = 0;
+    std::set<int> endpoints;
+    for (const CrackSet::Edge& e : cracks.edges) {
+        bool found = false;
+        if (e.a >= 0 && e.b >= 0 && e.a < int(matches.size()) && e.b < int(matches.size()))
+            for (int va : matches[e.a])
+                for (int vb : matches[e.b])
+                    if (va != vb && edgeTriangleCount(va, vb) > 0) {
+                        crackEdges_[EdgeKey(va, vb)] = rawId(e.crackId);
+                        endpoints.insert(va);
+                        endpoints.insert(vb);
+                        found = true;
+                    }
+        if (!found) ++missing;
+    }
+    std::vector<int> touched;
+    for (int v : endpoints) separateVertex(v, touched);
+    // Edges still between two triangles could not be opened.
+    std::vector<EdgeKey> interior;
+    for (const auto& [key, id] : crackEdges_)
+        if (edgeTriangleCount(key.a, key.b) >= 2) interior.push_back(key);
+    std::sort(interior.begin(), interior.end());
+    std::set<std::pair<int, int>> lostPairs;
+    for (const EdgeKey& key : interior) {
+        crackEdges_.erase(key);
+        int a = origin_[key.a], b = origin_[key.b];
+        lostPairs.insert({std::min(a, b), std::max(a, b)});
+    }
+    missing += int(lostPairs.size());
+    for (const CrackSet::Tip& tip : cracks.tips) {
+        if (tip.point < 0 || tip.point >= int(matches.size())) continue;
+        for (int v : matches[tip.point]) {
+            bool single = true;
+            for (int w : matches[tip.point]) single = single && (w == v || vertexTris_[w].empty());
+            if (!single || vertexTris_[v].empty()) continue;
+            tips_[v] = {tip.boost, rawId(tip.crackId)};
+        }
+    }
+    version_.resize(points_.size(), 0);
+    return missing;
+}
+
+// ---------------------------------------------------------------------------------------
+// Output
+
+TriangleMesh CrackSurface::cutMesh() const {
+    TriangleMesh mesh;
+    mesh.points = points_;
+    mesh.triangles = tris_;
+    for (std::size_t f = 0; f < pointFieldNames_.size(); ++f) {
+        Field field;
+        field.kind = pointFieldKinds_[f];
+        field.values = pointFieldValues_[f];
+        mesh.pointData[pointFieldNames_[f]] = std::move(field);
+    }
+    for (const auto& [name, source] : inputFields_.triangleData) {
+        const int n = source.components();
+        Field field = makeField(source.kind, tris_.size());
+        for (std::size_t t = 0; t < tris_.size(); ++t)
+            for (int k = 0; k < n; ++k) field.values[t * n + k] = source.values[std::size_t(parent_[t]) * n + k];
+        mesh.triangleData[name] = std::move(field);
+    }
+    return mesh;
+}
+
+}  // namespace crevasse::cracks

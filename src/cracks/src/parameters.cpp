@@ -1,0 +1,104 @@
+#include "crevasse/cracks/parameters.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace crevasse::cracks {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what);
+}
+
+StressSource readStress(const Dictionary& d) {
+    StressSource s;
+    d.checkKeywords({"type", "magnitude", "direction", "field", "scale"});
+    const std::string type = d.getWord("type");
+    if (type == "isotropic") {
+        s.type = StressSource::Type::isotropic;
+        s.magnitude = d.getScalar("magnitude", 1.0);
+    } else if (type == "directional") {
+        s.type = StressSource::Type::directional;
+        s.magnitude = d.getScalar("magnitude", 1.0);
+        const std::vector<double> dir = d.getScalarList("direction");
+        if (dir.size() != 3) d.fail("direction", "expected 3 components (x y z)");
+        const Vec3 v(dir[0], dir[1], dir[2]);
+        if (!(v.norm() > 0.0)) d.fail("direction", "must not be the zero vector");
+        s.direction = v.normalized();
+    } else if (type == "field") {
+        s.type = StressSource::Type::field;
+        s.fieldName = d.getWord("field", "stress");
+        s.scale = d.getScalar("scale", 1.0);
+    } else {
+        d.fail("type", "unknown stress type '" + type + "' (isotropic, directional, field)");
+    }
+    return s;
+}
+
+}  // namespace
+
+void validate(const CrackParameters& p) {
+    require(std::isfinite(p.stress.magnitude), "stress magnitude must be finite");
+    require(std::isfinite(p.stress.scale), "stress scale must be finite");
+    require(p.toughness > 0.0 && std::isfinite(p.toughness), "toughness must be > 0");
+    require(p.iterations >= 0, "iterations must be >= 0");
+    require(p.splitsPerIteration >= 1, "splitsPerIteration must be >= 1");
+    require(p.relaxationSteps >= 0, "relaxationSteps must be >= 0");
+    require(p.relaxationRate >= 0.0 && std::isfinite(p.relaxationRate), "relaxationRate must be >= 0");
+    require(p.propagation >= 0.0 && p.propagation <= 1.0, "propagation (alpha) must lie in [0, 1]");
+    require(p.snapAngleDeg >= 0.0 && p.snapAngleDeg < 60.0, "snapAngle must lie in [0, 60) degrees");
+    require(p.boundarySnapAngleDeg >= 0.0 && p.boundarySnapAngleDeg < 60.0,
+            "boundarySnapAngle must lie in [0, 60) degrees");
+    require(p.clampFactor == 0.0 || (p.clampFactor >= 1.0 && std::isfinite(p.clampFactor)),
+            "clampFactor must be 0 (no clamp) or >= 1");
+    require(p.toughnessVariation >= 0.0 && p.toughnessVariation < 1.0, "toughnessVariation must lie in [0, 1)");
+    require(p.openWidth >= 0.0 && std::isfinite(p.openWidth), "openWidth must be >= 0");
+}
+
+CrackParameters readParameters(const Dictionary& dict) {
+    dict.checkKeywords({"FoamFile", "stress", "toughness", "iterations", "splitsPerIteration", "relaxationSteps",
+                        "relaxationRate", "propagation", "snapAngle", "boundarySnapAngle", "clampFactor",
+                        "toughnessVariation", "seed", "openWidth"});
+    CrackParameters p;
+    if (dict.found("stress")) p.stress = readStress(dict.subDict("stress"));
+    p.toughness = dict.getScalar("toughness", p.toughness);
+    p.iterations = int(dict.getInteger("iterations", p.iterations));
+    p.splitsPerIteration = int(dict.getInteger("splitsPerIteration", p.splitsPerIteration));
+    p.relaxationSteps = int(dict.getInteger("relaxationSteps", p.relaxationSteps));
+    p.relaxationRate = dict.getScalar("relaxationRate", p.relaxationRate);
+    p.propagation = dict.getScalar("propagation", p.propagation);
+    p.snapAngleDeg = dict.getScalar("snapAngle", p.snapAngleDeg);
+    p.boundarySnapAngleDeg = dict.getScalar("boundarySnapAngle", p.boundarySnapAngleDeg);
+    p.clampFactor = dict.getScalar("clampFactor", p.clampFactor);
+    p.toughnessVariation = dict.getScalar("toughnessVariation", p.toughnessVariation);
+    const long long seed = dict.getInteger("seed", 0);
+    if (seed < 0) dict.fail("seed", "must be >= 0");
+    p.seed = std::uint64_t(seed);
+    p.openWidth = dict.getScalar("openWidth", p.openWidth);
+
+    // Range checks, reported against the keyword that carries the value.
+    struct Check { const char* keyword; bool ok; const char* what; };
+    const Check checks[] = {
+        {"toughness", p.toughness > 0.0, "must be > 0"},
+        {"iterations", p.iterations >= 0, "must be >= 0"},
+        {"splitsPerIteration", p.splitsPerIteration >= 1, "must be >= 1"},
+        {"relaxationSteps", p.relaxationSteps >= 0, "must be >= 0"},
+        {"relaxationRate", p.relaxationRate >= 0.0, "must be >= 0"},
+        {"propagation", p.propagation >= 0.0 && p.propagation <= 1.0, "must lie in [0, 1]"},
+        {"snapAngle", p.snapAngleDeg >= 0.0 && p.snapAngleDeg < 60.0, "must lie in [0, 60) degrees"},
+        {"boundarySnapAngle", p.boundarySnapAngleDeg >= 0.0 && p.boundarySnapAngleDeg < 60.0,
+         "must lie in [0, 60) degrees"},
+        {"clampFactor", p.clampFactor == 0.0 || p.clampFactor >= 1.0, "must be 0 (no clamp) or >= 1"},
+        {"toughnessVariation", p.toughnessVariation >= 0.0 && p.toughnessVariation < 1.0, "must lie in [0, 1)"},
+        {"openWidth", p.openWidth >= 0.0, "must be >= 0"},
+    };
+    for (const Check& c : checks)
+        if (!c.ok) dict.fail(c.keyword, c.what);
+    validate(p);
+    return p;
+}
+
+CrackParameters readParametersFile(const std::string& path) { return readParameters(Dictionary::readFile(path)); }
+
+}  // namespace crevasse::cracks
