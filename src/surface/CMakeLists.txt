@@ -5,6 +5,7 @@ add_library(crevasseSurface
     src/topology.cpp
     src/implicit.cpp
     src/checks.cpp
+    src/weld.cpp
     src/io.cpp
     src/ioCommon.cpp
     src/ioOff.cpp

@@ -1,0 +1,141 @@
+#include "crevasse/surface/weld.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace crevasse {
+
+namespace {
+
+using CellKey = std::array<std::uint64_t, 3>;
+
+struct CellKeyHash {
+    std::size_t operator()(const CellKey& k) const {
+        std::uint64_t h = 1469598103934665603ULL;
+        for (std::uint64_t v : k) h = (h ^ v) * 1099511628211ULL;
+        return std::size_t(h ^ (h >> 31));
+    }
+};
+
+// Bits of a double, with -0 folded onto +0.
+std::uint64_t bitsOf(double v) {
+    if (v == 0) v = 0;
+    std::uint64_t b;
+    std::memcpy(&b, &v, 8);
+    return b;
+}
+
+// Grid cells of size tolerance (cell indices kept as doubles: no overflow for any coordinate).
+CellKey cellOf(const Vec3& p, double tolerance, const Vec3& offset = Vec3::Zero()) {
+    CellKey key;
+    for (int d = 0; d < 3; ++d) key[d] = bitsOf(tolerance > 0 ? std::floor(p[d] / tolerance) + offset[d] : p[d]);
+    return key;
+}
+
+template <typename Cell>
+void keepWhereValid(std::vector<Cell>& cells, FieldMap& data, const std::vector<char>& keep) {
+    std::vector<Cell> keptCells;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+        if (keep[i]) keptCells.push_back(cells[i]);
+    for (auto& entry : data) {
+        Field& field = entry.second;
+        const std::size_t n = std::size_t(field.components());
+        if (field.values.size() != cells.size() * n) throw std::invalid_argument("weldPoints: field '" + entry.first + "' has the wrong size");
+        std::vector<double> kept;
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            if (keep[i]) kept.insert(kept.end(), field.values.begin() + long(i * n), field.values.begin() + long((i + 1) * n));
+        field.values = std::move(kept);
+    }
+    cells = std::move(keptCells);
+}
+
+}  // namespace
+
+TriangleMesh weldPoints(const TriangleMesh& mesh, double tolerance, std::vector<int>* oldToNew) {
+    if (!(tolerance >= 0)) throw std::invalid_argument("weldPoints: tolerance must be >= 0");
+    const std::size_t nPoints = mesh.points.size();
+    std::vector<int> target(nPoints, -1);
+    std::vector<int> keptFrom;  // input index of each kept point
+    std::unordered_map<CellKey, std::vector<int>, CellKeyHash> keptInCell;  // kept point numbers per cell
+    const double tolerance2 = tolerance * tolerance;
+
+    for (std::size_t i = 0; i < nPoints; ++i) {
+        const Vec3& p = mesh.points[i];
+        if (!p.allFinite()) {
+            target[i] = int(keptFrom.size());
+            keptFrom.push_back(int(i));
+            continue;
+        }
+        int best = -1;
+        double bestDistance2 = 0;
+        const int reach = tolerance > 0 ? 1 : 0;
+        for (int dz = -reach; dz <= reach; ++dz)
+            for (int dy = -reach; dy <= reach; ++dy)
+                for (int dx = -reach; dx <= reach; ++dx) {
+                    const auto it = keptInCell.find(cellOf(p, tolerance, Vec3(dx, dy, dz)));
+                    if (it == keptInCell.end()) continue;
+                    for (int k : it->second) {
+                        const double d2 = (mesh.points[std::size_t(keptFrom[std::size_t(k)])] - p).squaredNorm();
+                        if (d2 <= tolerance2 && (best < 0 || d2 < bestDistance2 || (d2 == bestDistance2 && k < best))) {
+                            best = k;
+                            bestDistance2 = d2;
+                        }
+                    }
+                }
+        if (best < 0) {
+            best = int(keptFrom.size());
+            keptFrom.push_back(int(i));
+            keptInCell[cellOf(p, tolerance)].push_back(best);
+        }
+        target[i] = best;
+    }
+
+    TriangleMesh result;
+    result.points.reserve(keptFrom.size());
+    for (int i : keptFrom) result.points.push_back(mesh.points[std::size_t(i)]);
+
+    // Point data: mean over each kept point's cluster.
+    std::vector<int> clusterSize(keptFrom.size(), 0);
+    for (int t : target) ++clusterSize[std::size_t(t)];
+    for (const auto& [name, field] : mesh.pointData) {
+        const std::size_t n = std::size_t(field.components());
+        if (field.values.size() != nPoints * n) throw std::invalid_argument("weldPoints: point field '" + name + "' has the wrong size");
+        Field merged = makeField(field.kind, keptFrom.size());
+        for (std::size_t i = 0; i < nPoints; ++i)
+            for (std::size_t k = 0; k < n; ++k) merged.values[std::size_t(target[i]) * n + k] += field.values[i * n + k];
+        for (std::size_t j = 0; j < keptFrom.size(); ++j)
+            for (std::size_t k = 0; k < n; ++k) merged.values[j * n + k] /= clusterSize[j];
+        result.pointData.emplace(name, std::move(merged));
+    }
+
+    auto remap = [&](int p) {
+        if (p < 0 || std::size_t(p) >= nPoints) throw std::invalid_argument("weldPoints: point index out of range");
+        return target[std::size_t(p)];
+    };
+    result.triangles = mesh.triangles;
+    result.triangleData = mesh.triangleData;
+    std::vector<char> keep(result.triangles.size());
+    for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+        Triangle& tri = result.triangles[t];
+        for (int& p : tri) p = remap(p);
+        keep[t] = tri[0] != tri[1] && tri[1] != tri[2] && tri[2] != tri[0];
+    }
+    keepWhereValid(result.triangles, result.triangleData, keep);
+    result.lines = mesh.lines;
+    result.lineData = mesh.lineData;
+    keep.assign(result.lines.size(), 0);
+    for (std::size_t l = 0; l < result.lines.size(); ++l) {
+        Segment& s = result.lines[l];
+        for (int& p : s) p = remap(p);
+        keep[l] = s[0] != s[1];
+    }
+    keepWhereValid(result.lines, result.lineData, keep);
+    if (oldToNew) *oldToNew = target;
+    return result;
+}
+
+}  // namespace crevasse
