@@ -8,14 +8,16 @@
 
 namespace crevasse::retile {
 
-SurfaceGeometry analyseSurface(const TriangleMesh& mesh) {
+SurfaceGeometry analyseSurface(const TriangleMesh& mesh, EdgeTable* edges) {
     SurfaceGeometry g;
     g.mesh = &mesh;
-    g.edges = buildEdgeTable(mesh);
+    g.edges = edges ? std::move(*edges) : buildEdgeTable(mesh);
     const int nTri = int(mesh.triangles.size());
     g.normals.resize(nTri);
     g.areas.resize(nTri);
     g.neighbours.resize(nTri);
+    g.edgeDirection.resize(nTri);
+    g.edgeOutward.resize(nTri);
     for (int t = 0; t < nTri; ++t) {
         const Vec3 c = (g.corner(t, 1) - g.corner(t, 0)).cross(g.corner(t, 2) - g.corner(t, 0));
         const double n = c.norm();
@@ -23,6 +25,8 @@ SurfaceGeometry analyseSurface(const TriangleMesh& mesh) {
         g.areas[t] = 0.5 * n;
         g.totalArea += g.areas[t];
         for (int k = 0; k < 3; ++k) {
+            g.edgeDirection[t][k] = (g.corner(t, (k + 1) % 3) - g.corner(t, k)).normalized();
+            g.edgeOutward[t][k] = g.edgeDirection[t][k].cross(g.normals[t]);
             const auto& onEdge = g.edges.edgeTriangles[g.edges.triangleEdges[t][k]];
             int other = -1;
             for (int s : onEdge)

@@ -159,14 +159,11 @@ double maxVertexDistance(const TriangleMesh& a, const TriangleMesh& b) {
     return worst;
 }
 
-std::string qualityTable(const TriangleMesh& mesh, const TriangleMesh* reference, int randomSamples) {
-    std::ostringstream os;
-    char line[160];
-    auto row = [&](const char* name, const std::string& value) {
-        std::snprintf(line, sizeof line, "%-34s %s\n", name, value.c_str());
-        os << line;
-    };
-    auto num = [](double v, const char* fmt = "%.4g") {
+std::vector<std::pair<std::string, std::string>> qualityRows(const TriangleMesh& mesh, const TriangleMesh* reference,
+                                                             int randomSamples) {
+    std::vector<std::pair<std::string, std::string>> rows;
+    auto row = [&](const char* name, const std::string& value) { rows.emplace_back(name, value); };
+    auto num = [](double v, const char* fmt) {
         char b[64];
         std::snprintf(b, sizeof b, fmt, v);
         return std::string(b);
@@ -183,21 +180,31 @@ std::string qualityTable(const TriangleMesh& mesh, const TriangleMesh* reference
     row("smallest angle [deg]", num(angles.smallestAngle, "%.2f"));
     row("largest angle [deg]", num(angles.largestAngle, "%.2f"));
     row("mean minimum angle [deg]", num(angles.meanMinimumAngle, "%.2f"));
-    row("triangles with min angle >= 20 [%]", num(100.0 * angles.fractionMinimumAtLeast20, "%.2f"));
+    row("min angle >= 20 deg [% triangles]", num(100.0 * angles.fractionMinimumAtLeast20, "%.2f"));
     std::string histogram;
     for (int b = 0; b < 6; ++b) histogram += (b ? " " : "") + std::to_string(angles.minimumAngleHistogram[b]);
-    row("min angle histogram 0-10-...-60", histogram);
+    row("min angle histogram (10 deg bins)", histogram);
     if (reference) {
         const DistanceStatistics d = hausdorffDistance(mesh, *reference, randomSamples);
         const double diag = d.diagonal > 0 ? d.diagonal : 1.0;
-        row("Hausdorff distance", num(d.hausdorff));
+        row("Hausdorff distance", num(d.hausdorff, "%.4g"));
         row("Hausdorff [% of diagonal]", num(100.0 * d.hausdorff / diag, "%.4f"));
         row("  mesh -> reference [% diag]", num(100.0 * d.aToB / diag, "%.4f"));
         row("  reference -> mesh [% diag]", num(100.0 * d.bToA / diag, "%.4f"));
         row("mean distance [% of diagonal]", num(50.0 * (d.meanAToB + d.meanBToA) / diag, "%.5f"));
         row("max vertex distance [x diagonal]", num(maxVertexDistance(mesh, *reference) / diag, "%.3g"));
     }
-    return os.str();
+    return rows;
+}
+
+std::string qualityTable(const TriangleMesh& mesh, const TriangleMesh* reference, int randomSamples) {
+    std::string out;
+    char line[200];
+    for (const auto& [name, value] : qualityRows(mesh, reference, randomSamples)) {
+        std::snprintf(line, sizeof line, "%-36s %s\n", name.c_str(), value.c_str());
+        out += line;
+    }
+    return out;
 }
 
 }  // namespace crevasse

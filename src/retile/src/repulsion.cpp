@@ -75,8 +75,8 @@ Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q) {
     // Rotate about the edge line into t's plane, onto the side away from t:
     // the distance to the edge line and the position along it are kept.
     const Vec3& a = g.corner(t, edge);
-    const Vec3 along = (g.corner(t, (edge + 1) % 3) - a).normalized();
-    const Vec3 outward = along.cross(g.normals[t]);
+    const Vec3& along = g.edgeDirection[t][edge];
+    const Vec3& outward = g.edgeOutward[t][edge];
     const Vec3 rel = q.position - a;
     const double s = rel.dot(along);
     const double rho = (rel - s * along).norm();
@@ -121,10 +121,12 @@ SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, cons
         if (next < 0) break;   // a boundary edge stops the walk
         const Vec3 rest = (1.0 - exitAt) * m;
         // Rotation about the shared edge taking t's plane to next's plane.
-        const Vec3 along = (g.corner(t, (k + 1) % 3) - g.corner(t, k)).normalized();
+        // Same edge seen from next: corner order reversed, so direction and outward flip.
+        const Vec3& along = g.edgeDirection[t][k];
         const double a = rest.dot(along);
-        const double across = rest.dot(g.normals[t].cross(along));
-        m = a * along + across * g.normals[next].cross(along);
+        const double across = rest.dot(g.edgeOutward[t][k]);   // > 0: leaving t
+        const int back = cornerOf(g.mesh->triangles[next], g.mesh->triangles[t][(k + 1) % 3]);
+        m = a * along - across * g.edgeOutward[next][back];
         entered = g.edges.triangleEdges[t][k];
         t = next;
     }
@@ -142,9 +144,18 @@ void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, 
         return (std::int64_t(c.x() & 0x1fffff) << 42) | (std::int64_t(c.y() & 0x1fffff) << 21) |
                std::int64_t(c.z() & 0x1fffff);
     };
-    std::unordered_map<std::int64_t, std::vector<int>> grid;
-    grid.reserve(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) grid[keyOf(cellOf(points[i].position))].push_back(int(i));
+    // Points sorted by cell (stable: index order inside a cell), each cell a range.
+    std::vector<std::pair<std::int64_t, int>> byCell(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) byCell[i] = {keyOf(cellOf(points[i].position)), int(i)};
+    std::sort(byCell.begin(), byCell.end());
+    std::unordered_map<std::int64_t, std::pair<int, int>> grid;
+    grid.reserve(2 * points.size());
+    for (int i = 0; i < int(byCell.size());) {
+        int j = i;
+        while (j < int(byCell.size()) && byCell[j].first == byCell[i].first) ++j;
+        grid[byCell[i].first] = {i, j};
+        i = j;
+    }
 
     // Boundary edges repel like a mirror image of the point (a wall at the boundary), so
     // free points keep clear of it instead of piling up on it. Each edge is listed in
@@ -172,7 +183,8 @@ void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, 
                 for (int dz = -1; dz <= 1; ++dz) {
                     auto it = grid.find(keyOf(c + Eigen::Vector3i(dx, dy, dz)));
                     if (it == grid.end()) continue;
-                    for (int j : it->second) {
+                    for (int slot = it->second.first; slot < it->second.second; ++slot) {
+                        const int j = byCell[slot].second;
                         if (j == int(i) || (points[j].position - p.position).squaredNorm() >= r2) continue;
                         const Vec3 away = p.position - unfoldIntoPlane(g, p.triangle, points[j]);
                         const double d = away.norm();

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -45,7 +46,20 @@ int fanCount(const TriangleMesh& mesh, int p, const std::vector<int>& star) {
 
 }  // namespace
 
+namespace {
+void validate(const TriangleMesh& input, EdgeTable& edges, std::vector<std::vector<int>>& stars);
+}
+
 void validateRetileInput(const TriangleMesh& input) {
+    EdgeTable edges;
+    std::vector<std::vector<int>> stars;
+    validate(input, edges, stars);
+}
+
+namespace {
+
+// The checks of validateRetileInput; hands back the edge table and stars it built.
+void validate(const TriangleMesh& input, EdgeTable& edges, std::vector<std::vector<int>>& stars) {
     if (input.triangles.empty()) throw RetileError("empty surface: no triangles");
     const int nPoints = int(input.points.size());
     for (int p = 0; p < nPoints; ++p) {
@@ -65,7 +79,7 @@ void validateRetileInput(const TriangleMesh& input) {
             throw RetileError("triangle " + std::to_string(t) + " (" + std::to_string(tri[0]) + " " +
                               std::to_string(tri[1]) + " " + std::to_string(tri[2]) + ") has zero area");
     }
-    const EdgeTable edges = buildEdgeTable(input);
+    edges = buildEdgeTable(input);
     for (std::size_t e = 0; e < edges.edges.size(); ++e) {
         const auto& on = edges.edgeTriangles[e];
         const EdgeKey& key = edges.edges[e];
@@ -88,7 +102,7 @@ void validateRetileInput(const TriangleMesh& input) {
                                   " are oriented inconsistently across edge " + edgeName(key.a, key.b));
         }
     }
-    const auto stars = pointTriangles(input);
+    stars = pointTriangles(input);
     for (int p = 0; p < nPoints; ++p) {
         if (stars[p].empty()) continue;
         const int fans = fanCount(input, p, stars[p]);
@@ -97,8 +111,6 @@ void validateRetileInput(const TriangleMesh& input) {
                               std::to_string(fans) + " separate fans");
     }
 }
-
-namespace {
 
 using namespace retile;
 
@@ -151,7 +163,16 @@ void transferFields(const SurfaceGeometry& g, const SurfaceDistance& distance, c
 }  // namespace
 
 RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& options) {
-    validateRetileInput(input);
+    auto clock = std::chrono::steady_clock::now();
+    RetileResult result;
+    auto lap = [&](const char* phase) {
+        const auto now = std::chrono::steady_clock::now();
+        result.timings.emplace_back(phase, std::chrono::duration<double>(now - clock).count());
+        clock = now;
+    };
+    EdgeTable edges;
+    std::vector<std::vector<int>> stars;
+    validate(input, edges, stars);
     const int nTriangles = int(input.triangles.size());
     const int n = options.vertices;
     if (n < 4) throw RetileError("-vertices " + std::to_string(n) + ": at least 4 vertices are needed");
@@ -163,12 +184,12 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         throw RetileError("-damping " + std::to_string(options.damping) + ": must be in [0, 1]");
     if (options.repulsionSteps < 0) throw RetileError("-repulsionSteps must not be negative");
 
-    const SurfaceGeometry g = analyseSurface(input);
+    const SurfaceGeometry g = analyseSurface(input, &edges);
     const SurfaceDistance distance(input);
+    lap("validation and analysis");
     const double spacing = std::sqrt(2.0 * g.totalArea / (std::sqrt(3.0) * n));   // hexagonal packing of N points
     const double radius = 2.0 * std::sqrt(g.totalArea / n);                        // Turk's repulsion radius
 
-    RetileResult result;
     const BoundaryPlacement boundary = placeBoundaryPoints(g, spacing, options.boundaryCornerAngle);
     const int onBoundary = int(boundary.corners.size() + boundary.points.size());
     const int freeCount = n - onBoundary;
@@ -213,21 +234,23 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         movable.push_back(0);
         where.push_back(locate(g, f, 1e-9));
     }
-    const auto stars = pointTriangles(input);
     for (int c : boundary.corners) {
         points.push_back({input.points[c], stars[c][0]});
         movable.push_back(0);
         where.push_back({PointLocation::atVertex, c, 0});
     }
     result.boundaryCorners = int(boundary.corners.size());
+    lap("candidates");
 
     for (int step = 0; step < options.repulsionSteps; ++step) repulsionStep(g, points, movable, radius, options.damping);
     for (std::size_t i = 0; i < points.size(); ++i)   // free candidates end strictly inside their triangle
         if (movable[i]) where[i] = {PointLocation::inTriangle, points[i].triangle, 0};
+    lap("repulsion");
 
     Insertion inserted = insertPoints(g, points, where);
     result.mergedCandidates = inserted.merged;
     EditableMesh& mesh = inserted.mesh;
+    lap("insertion");
 
     // Remove the old vertices (those not taken over by a point), retrying those that fail.
     std::vector<char> keep(input.points.size(), 0);
@@ -244,12 +267,15 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         pending.swap(failed);
     }
     result.remainingOldVertices = int(pending.size());
+    lap("old vertex removal");
 
     if (options.improveQuality) result.flips = flipForQuality(mesh, distance, options.flipTolerance * g.diagonal);
+    lap("edge flips");
 
     std::vector<int> newIndex;
     result.mesh = mesh.compact(&newIndex);
     transferFields(g, distance, points, inserted.vertexOfPoint, newIndex, result.mesh);
+    lap("output");
     return result;
 }
 

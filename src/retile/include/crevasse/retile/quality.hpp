@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace crevasse {
 
@@ -48,7 +50,9 @@ DistanceStatistics hausdorffDistance(const TriangleMesh& a, const TriangleMesh& 
 // Largest distance of a's vertices from surface b.
 double maxVertexDistance(const TriangleMesh& a, const TriangleMesh& b);
 
-// A plain-text table of the figures above (reference may be null).
+// The figures above as (name, value) rows, and as a plain-text table (reference may be null).
+std::vector<std::pair<std::string, std::string>> qualityRows(const TriangleMesh& mesh, const TriangleMesh* reference,
+                                                             int randomSamples = 20000);
 std::string qualityTable(const TriangleMesh& mesh, const TriangleMesh* reference, int randomSamples = 20000);
 
 }  // namespace crevasse

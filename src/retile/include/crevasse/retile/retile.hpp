@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crevasse {
@@ -63,6 +64,7 @@ struct RetileResult {
     int mergedCandidates = 0;       // candidates that fell on another one (dropped)
     int remainingOldVertices = 0;   // old vertices no projection plane could remove
     int flips = 0;                  // edges flipped by the quality pass
+    std::vector<std::pair<std::string, double>> timings;   // seconds per phase, in order
 };
 
 // Checks that the input can be re-tiled: finite coordinates, valid indices,

@@ -28,6 +28,8 @@ struct SurfaceGeometry {
     std::vector<Vec3> normals;                    // unit normal per triangle
     std::vector<double> areas;
     std::vector<std::array<int, 3>> neighbours;   // across edge k (corners k, k+1); -1 on a boundary
+    std::vector<std::array<Vec3, 3>> edgeDirection;   // unit, corner k -> k+1
+    std::vector<std::array<Vec3, 3>> edgeOutward;     // unit, in the plane, away from the triangle
     std::vector<int> component;                   // connected component of each triangle
     int componentCount = 0;
     std::vector<char> componentClosed;            // 1 if the component has no boundary edge
@@ -37,7 +39,8 @@ struct SurfaceGeometry {
     const Vec3& corner(int t, int k) const { return mesh->points[mesh->triangles[t][k]]; }
 };
 
-SurfaceGeometry analyseSurface(const TriangleMesh& mesh);
+// edges: the mesh's edge table if already built (it is then moved in).
+SurfaceGeometry analyseSurface(const TriangleMesh& mesh, EdgeTable* edges = nullptr);
 
 // A point on the surface and the triangle it lies on.
 struct SurfacePoint {

@@ -1,0 +1,2 @@
+add_executable(retileSurface main.cpp)
+target_link_libraries(retileSurface PRIVATE crevasseRetile crevasseSurface)

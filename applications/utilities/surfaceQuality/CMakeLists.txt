@@ -1,0 +1,2 @@
+add_executable(surfaceQuality main.cpp)
+target_link_libraries(surfaceQuality PRIVATE crevasseRetile crevasseSurface)
