@@ -1,6 +1,155 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
+-------------------------------------------------------------------------------
+    The equations are derived in docs/elasticity.md.
+\*---------------------------------------------------------------------------*/
+
 #include "elasticStrain.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+const Foam::scalar Foam::elasticStrain::alphaMin = 1e-3;
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- exp(K) for a skew tensor K (Rodrigues): I + sin(t)/t K + (1-cos t)/t^2 K^2,
+//  t = |axial vector of K|
+Foam::tensor skewExp(const Foam::tensor& K)
+{
+    using namespace Foam;
+    const scalar theta =
+        Foam::sqrt(sqr(K.zy()) + sqr(K.xz()) + sqr(K.yx()));
+
+    scalar a, b;
+    if (theta < 1e-4)
+    {
+        // Series: the closed form loses digits for small angles
+        const scalar t2 = theta*theta;
+        a = 1 - t2/6;
+        b = 0.5 - t2/24;
+    }
+    else
+    {
+        a = Foam::sin(theta)/theta;
+        b = (1 - Foam::cos(theta))/(theta*theta);
+    }
+    return tensor(I) + a*K + b*(K & K);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::elasticStrain::makeFields()
+{
+    if (EPtr_)
+    {
+        return;
+    }
+
+    IOobject strainIO
+    (
+        "E",
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+
+    if (strainIO.typeHeaderOk<volSymmTensorField>(true))
+    {
+        Info<< "Reading elastic strain E" << endl;
+        EPtr_.reset(new volSymmTensorField(strainIO, mesh_));
+    }
+    else
+    {
+        Info<< "Elastic strain E: not in " << mesh_.time().timeName()
+            << ", starting from zero" << endl;
+        strainIO.readOpt() = IOobject::NO_READ;
+        EPtr_.reset
+        (
+            new volSymmTensorField
+            (
+                strainIO,
+                mesh_,
+                dimensionedSymmTensor(dimless, Zero),
+                zeroGradientFvPatchSymmTensorField::typeName
+            )
+        );
+    }
+
+    sigmaPtr_.reset
+    (
+        new volSymmTensorField
+        (
+            IOobject
+            (
+                "sigmaE",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_,
+            dimensionedSymmTensor(dimPressure, Zero)
+        )
+    );
+}
+
+
+const Foam::volScalarField& Foam::elasticStrain::alpha() const
+{
+    return mesh_.lookupObject<volScalarField>(alphaName_);
+}
+
+
+void Foam::elasticStrain::rotate(const volTensorField& gradU)
+{
+    // The old-time strain, stored for this time step now if not yet: the
+    // ddt scheme then integrates from the rotated strain
+    volSymmTensorField& E0 = EPtr_->oldTime();
+    const scalar dt = mesh_.time().deltaTValue();
+
+    symmTensorField& E0i = E0.primitiveFieldRef();
+    forAll(E0i, celli)
+    {
+        // gradU_ij = du_j/dx_i (OpenFOAM): the spin is skew(L), L = gradU^T
+        const tensor Omega(skew(gradU[celli].T()));
+        E0i[celli] = transform(skewExp(dt*Omega), E0i[celli]);
+    }
+    E0.correctBoundaryConditions();
+}
+
+
+void Foam::elasticStrain::plasticFlow()
+{
+    volSymmTensorField& E = *EPtr_;
+    const scalar decay = Foam::exp(-flowRate_*mesh_.time().deltaTValue());
+
+    symmTensorField& Ei = E.primitiveFieldRef();
+    forAll(Ei, celli)
+    {
+        const scalar magE = mag(Ei[celli]);
+        if (magE > yieldStrain_)
+        {
+            Ei[celli] *= (yieldStrain_ + (magE - yieldStrain_)*decay)/magE;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::elasticStrain::elasticStrain
 (
@@ -15,11 +164,16 @@ Foam::elasticStrain::elasticStrain
     modulus_(0),
     yieldStrain_(0),
     flowRate_(0),
-    objective_(true)
+    objective_(true),
+    bothSidesDiffusion_(false),
+    EPtr_(),
+    sigmaPtr_()
 {
     read(dict);
 }
 
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::elasticStrain::read(const dictionary& dict)
 {
@@ -32,4 +186,176 @@ void Foam::elasticStrain::read(const dictionary& dict)
     flowRate_ =
         rheologyParameters::read(dict, "flowRate", sign::nonNegative, active_);
     objective_ = dict.getOrDefault<Switch>("objective", true);
+    bothSidesDiffusion_ =
+        dict.getOrDefault<Switch>("bothSidesDiffusion", false);
+
+    if (active_)
+    {
+        makeFields();
+    }
 }
+
+
+const Foam::volSymmTensorField& Foam::elasticStrain::E() const
+{
+    if (!EPtr_)
+    {
+        FatalErrorInFunction
+            << "The elastic strain is only there when elasticity is active"
+            << abort(FatalError);
+    }
+    return *EPtr_;
+}
+
+
+Foam::tmp<Foam::volSymmTensorField> Foam::elasticStrain::stress() const
+{
+    return tmp<volSymmTensorField>
+    (
+        new volSymmTensorField
+        (
+            "sigmaE",
+            alpha()*dimensionedScalar("kEm", dimPressure, modulus_)*E()
+        )
+    );
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::elasticStrain::divStress(volVectorField& U) const
+{
+    tmp<fvVectorMatrix> tEqn(new fvVectorMatrix(U, dimForce));
+    fvVectorMatrix& eqn = tEqn.ref();
+
+    // Eq 3.6: the force density div(sigma_e) [N/m^3] of this step's strain
+    eqn += fvc::div(stress());
+
+    if (bothSidesDiffusion_)
+    {
+        // An implicit Laplacian minus the same explicit one: zero at
+        // convergence, damps the odd-even modes of the explicit coupling.
+        // Its coefficient is the stress that this step's strain rate
+        // would add, k_em dt/2 (the shear part of k_em dt D)
+        const surfaceScalarField kappa
+        (
+            "kappaE",
+            fvc::interpolate(alpha())
+           *dimensionedScalar("kEmHalf", dimPressure, 0.5*modulus_)
+           *mesh_.time().deltaT()
+        );
+        eqn += fvm::laplacian(kappa, U) - fvc::laplacian(kappa, U);
+    }
+
+    return tEqn;
+}
+
+
+void Foam::elasticStrain::correct()
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    volSymmTensorField& E = *EPtr_;
+    const volScalarField& alpha1 = alpha();
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    const surfaceScalarField& phi =
+        mesh_.lookupObject<surfaceScalarField>("phi");
+
+    const volTensorField gradU(fvc::grad(U));
+
+    // 1. Co-rotation of the stored strain over the step
+    if (objective_)
+    {
+        rotate(gradU);
+    }
+
+    // 2. Transport with the flow and accumulation of the strain rate
+    //    of the dense phase (eq 3.4, first and last terms)
+    fvSymmTensorMatrix EEqn
+    (
+        fvm::ddt(E)
+      + fvm::div(phi, E)
+      - fvm::Sp(fvc::div(phi), E)
+     ==
+        alpha1*symm(gradU)
+    );
+    EEqn.relax();
+    EEqn.solve();
+
+    // 3. Plastic flow rule (eq 3.4, second term), exact over the step
+    if (flowRate_ > 0)
+    {
+        plasticFlow();
+    }
+
+    // 4. No strain where there is no dense phase
+    {
+        symmTensorField& Ei = E.primitiveFieldRef();
+        const scalarField& alphai = alpha1.primitiveField();
+        forAll(Ei, celli)
+        {
+            if (alphai[celli] < alphaMin)
+            {
+                Ei[celli] = Zero;
+            }
+        }
+    }
+    E.correctBoundaryConditions();
+
+    // The stress for output (and for the rigidity test)
+    *sigmaPtr_ = stress();
+
+    Info<< "Elastic strain: max |E| = " << gMax(mag(E.primitiveField())())
+        << endl;
+}
+
+
+Foam::scalar Foam::elasticStrain::deltaTFactor() const
+{
+    if (!active_)
+    {
+        return GREAT;
+    }
+
+    const scalar maxElasticCo =
+        mesh_.time().controlDict().getOrDefault<scalar>("maxElasticCo", 0.5);
+
+    if (maxElasticCo <= 0)
+    {
+        FatalIOErrorInFunction(mesh_.time().controlDict())
+            << "maxElasticCo must be positive, not " << maxElasticCo
+            << exit(FatalIOError);
+    }
+
+    const volScalarField& alpha1 = alpha();
+    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
+
+    // 0.5 sum_f |S_f| / V: the inverse cell size of the other Courant numbers
+    const scalarField sumMagSf
+    (
+        fvc::surfaceSum(mesh_.magSf())().primitiveField()
+    );
+    const scalarField& V = mesh_.V();
+    const scalar dt = mesh_.time().deltaTValue();
+
+    scalar maxCo = 0;
+    forAll(V, celli)
+    {
+        const scalar a = max(alpha1[celli], scalar(0));
+        if (a > 0)
+        {
+            const scalar ce = Foam::sqrt(a*modulus_/rho[celli]);
+            maxCo = max(maxCo, 0.5*ce*dt*sumMagSf[celli]/V[celli]);
+        }
+    }
+    reduce(maxCo, maxOp<scalar>());
+
+    Info<< "Elastic Courant Number max: " << maxCo << endl;
+
+    return maxElasticCo/(maxCo + SMALL);
+}
+
+
+// ************************************************************************* //

@@ -15,6 +15,33 @@ Description
     and its stress sigma_e = k_em E (3.5) enters the momentum equation of
     the dense phase (3.6).
 
+    One step of correct(), after the PIMPLE loop (U, phi, alpha at the new
+    time), in this order:
+    -# co-rotation (objective true): the old-time strain is turned with the
+       material by the step's rotation, E0 <- R E0 R^T with
+       R = exp(Omega dt), Omega = skew(L), L_ij = du_i/dx_j (exact
+       Rodrigues formula, so a rigid rotation keeps |E| and builds no
+       strain);
+    -# transport and accumulation, one implicit Euler step of
+           ddt(E) + div(phi, E) - Sp(div(phi), E) = alpha D,
+       the convection scheme is div(phi,E) of fvSchemes (use a bounded one,
+       e.g. Gauss limitedLinear 1 or Gauss upwind);
+    -# plastic flow rule, integrated exactly over the step (the direction of
+       E is fixed under the rule): where |E| > k_yp
+           |E| <- k_yp + (|E| - k_yp) exp(-k_yr dt),
+       stable for any k_yr dt;
+    -# E = 0 where the dense phase is absent (alpha < 1e-3).
+
+    The stress of the dense phase is alpha k_em E ("sigmaE", written with
+    E). The momentum equation gets fvc::div(alpha k_em E) of the strain of
+    the previous step (explicit), optionally stabilised by "both-sides
+    diffusion" (an implicit Laplacian minus the same explicit one).
+
+    Time step: the elastic Courant number
+        Co_e = 0.5 c_e dt sum_faces|S_f| / V,   c_e = sqrt(alpha k_em / rho)
+    is kept below maxElasticCo (system/controlDict, default 0.5) when
+    adjustTimeStep is on.
+
     Dictionary (sub-dictionary 'elasticity' of constant/rheologyProperties):
     \verbatim
     elasticity
@@ -24,6 +51,7 @@ Description
         yieldStrain 0.05;   // k_yp [-]     (>= 0)
         flowRate    20;     // k_yr [1/s]   (>= 0)
         objective   true;   // co-rotational (objective) update, default true
+        bothSidesDiffusion false; // stabilisation of the momentum coupling
     }
     \endverbatim
 
@@ -66,8 +94,35 @@ class elasticStrain
         //- Co-rotational update
         bool objective_;
 
+        //- Both-sides diffusion in the momentum equation
+        bool bothSidesDiffusion_;
+
+        //- The elastic strain E (made when active)
+        autoPtr<volSymmTensorField> EPtr_;
+
+        //- The elastic stress alpha k_em E, for output
+        autoPtr<volSymmTensorField> sigmaPtr_;
+
+
+    // Private Member Functions
+
+        //- Make E (read from the time directory if present) and sigmaE
+        void makeFields();
+
+        const volScalarField& alpha() const;
+
+        //- Turn E.oldTime() with the material over the step
+        void rotate(const volTensorField& gradU);
+
+        //- Apply the plastic flow rule over the time step
+        void plasticFlow();
+
 
 public:
+
+    //- Volume fraction below which a cell holds no dense phase (E = 0)
+    static const scalar alphaMin;
+
 
     // Constructors
 
@@ -89,6 +144,25 @@ public:
         scalar yieldStrain() const { return yieldStrain_; }
         scalar flowRate() const { return flowRate_; }
         bool objective() const { return objective_; }
+        bool bothSidesDiffusion() const { return bothSidesDiffusion_; }
+
+        //- The elastic strain (only when active)
+        const volSymmTensorField& E() const;
+
+        //- The elastic stress of the dense phase, alpha k_em E [Pa]
+        tmp<volSymmTensorField> stress() const;
+
+        //- The elastic force in the momentum equation of ddt(rho, U) form
+        //  (dimensions of force): add to the rheology's matrix, which the
+        //  solver subtracts from the left-hand side
+        tmp<fvVectorMatrix> divStress(volVectorField& U) const;
+
+        //- After the PIMPLE loop: the strain update of eq 3.4
+        void correct();
+
+        //- Largest factor by which the time step may change for the
+        //  elastic Courant number limit maxElasticCo
+        scalar deltaTFactor() const;
 
         //- Re-read the parameters (runTimeModifiable)
         void read(const dictionary& dict);
