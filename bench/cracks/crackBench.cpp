@@ -1,4 +1,4 @@
-// Timing of the crack generator on jittered planar grids: crackBench N ITER SPLITS RELAX [TYPE [TAU]].
+// Timing of the crack generator on jittered planar grids: crackBench N ITER SPLITS RELAX [TYPE [TAU [ALPHA [DUMP]]]].
 // Prints one line: triangles, points, seconds for set-up and for the iterations, splits, cracks.
 #include "crevasse/cracks/crackSurface.hpp"
 #include "crevasse/cracks/testMeshes.hpp"
@@ -14,7 +14,7 @@ using namespace crevasse::cracks;
 
 int main(int argc, char** argv) {
     if (argc < 5) {
-        std::fprintf(stderr, "usage: crackBench CELLS ITERATIONS SPLITS RELAXSTEPS [isotropic|directional] [TAU_OVER_SPACING]\n");
+        std::fprintf(stderr, "usage: crackBench CELLS ITERATIONS SPLITS RELAXSTEPS [isotropic|directional] [TAU_OVER_SPACING] [ALPHA] [DUMP]\n");
         return 1;
     }
     const int cells = std::atoi(argv[1]);
@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     // The toughness is a force: scale it with the spacing (unit square, stress 1).
     const double h = 1.0 / cells;
     p.toughness = (argc > 6 ? std::atof(argv[6]) : 0.9) * h;
+    if (argc > 7) p.propagation = std::atof(argv[7]);
     p.seed = 1;
 
     const TriangleMesh mesh = jitteredGrid(cells, 1.0, 0.3, 7);
@@ -42,11 +43,15 @@ int main(int argc, char** argv) {
     const double iterate = std::chrono::duration<double>(t2 - t1).count();
     double length = 0.0;
     for (const auto& e : cs.crackEdges()) length += (cs.points()[e.b] - cs.points()[e.a]).norm();
-    std::printf("%zu %zu %.3f %.3f %d %d %.3f %d %d\n", mesh.triangles.size(), mesh.points.size(), setup, iterate,
-                cs.statistics().splits, cs.crackCount(), 0.5 * length, cs.statistics().lastFailingNodes,
-                cs.statistics().failedSplits);
-    if (argc > 7) {  // optional segment dump for bench/cracks/picture.py: "x1 y1 x2 y2 kind"
-        std::FILE* f = std::fopen(argv[7], "w");
+    // Crack ends: crack points with one crack edge (tips, or ends on the boundary).
+    const CrackSet set = cs.crackSet();
+    std::vector<int> degree(set.points.size(), 0);
+    for (const auto& e : set.edges) ++degree[e.a], ++degree[e.b];
+    const long ends = std::count(degree.begin(), degree.end(), 1);
+    std::printf("%zu %zu %.3f %.3f %d %d %.3f %ld %d\n", mesh.triangles.size(), mesh.points.size(), setup, iterate,
+                cs.statistics().splits, cs.crackCount(), 0.5 * length, ends, cs.statistics().failedSplits);
+    if (argc > 8) {  // optional segment dump for bench/cracks/picture.py: "x1 y1 x2 y2 kind"
+        std::FILE* f = std::fopen(argv[8], "w");
         for (const auto& t : cs.triangles())
             for (int k = 0; k < 3; ++k) {
                 const Vec3 a = cs.points()[t[k]], b = cs.points()[t[(k + 1) % 3]];

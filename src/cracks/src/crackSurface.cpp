@@ -230,13 +230,61 @@ Mat3 CrackSurface::separationTensor(int v) const {
     return zeta;
 }
 
+namespace {
+
+// Symmetric accumulation of m(x) = x x^T / |x| (xx xy xz yy yz zz).
+inline void addOuterOverNorm(double* m, const Vec3& x) {
+    const double n2 = x.squaredNorm();
+    if (n2 == 0.0) return;
+    const double inv = 1.0 / std::sqrt(n2);
+    m[0] += x(0) * x(0) * inv;
+    m[1] += x(0) * x(1) * inv;
+    m[2] += x(0) * x(2) * inv;
+    m[3] += x(1) * x(1) * inv;
+    m[4] += x(1) * x(2) * inv;
+    m[5] += x(2) * x(2) * inv;
+}
+
+inline Mat3 symmetric(const double* m) {
+    Mat3 r;
+    r << m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5];
+    return r;
+}
+
+// Per-node sums of eq 2.29, stored compactly (18 doubles).
+struct NodeSums {
+    double tensileSum[3] = {0, 0, 0}, compressiveSum[3] = {0, 0, 0};
+    double tensileOuter[6] = {0, 0, 0, 0, 0, 0}, compressiveOuter[6] = {0, 0, 0, 0, 0, 0};
+
+    Mat3 tensor() const {
+        double ms[6] = {0, 0, 0, 0, 0, 0}, mc[6] = {0, 0, 0, 0, 0, 0};
+        addOuterOverNorm(ms, Vec3(tensileSum[0], tensileSum[1], tensileSum[2]));
+        addOuterOverNorm(mc, Vec3(compressiveSum[0], compressiveSum[1], compressiveSum[2]));
+        return 0.5 * (symmetric(tensileOuter) - symmetric(ms) + symmetric(mc) - symmetric(compressiveOuter));
+    }
+};
+
+}  // namespace
+
 void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
     const int nP = int(points_.size());
-    std::vector<SeparationSums> sums(nP);
+    std::vector<NodeSums> sums(nP);
     for (int t = 0; t < int(tris_.size()); ++t) {
         const StressParts parts = splitStress(stress(t));
-        for (int c = 0; c < 3; ++c)
-            sums[tris_[t][c]].add(cornerForce(ops_[t], parts.tensile, c), cornerForce(ops_[t], parts.compressive, c));
+        const bool hasTension = parts.tensile.squaredNorm() > 0.0, hasCompression = parts.compressive.squaredNorm() > 0.0;
+        for (int c = 0; c < 3; ++c) {
+            NodeSums& s = sums[tris_[t][c]];
+            if (hasTension) {
+                const Vec3 f = cornerForce(ops_[t], parts.tensile, c);
+                for (int k = 0; k < 3; ++k) s.tensileSum[k] += f(k);
+                addOuterOverNorm(s.tensileOuter, f);
+            }
+            if (hasCompression) {
+                const Vec3 f = cornerForce(ops_[t], parts.compressive, c);
+                for (int k = 0; k < 3; ++k) s.compressiveSum[k] += f(k);
+                addOuterOverNorm(s.compressiveOuter, f);
+            }
+        }
     }
     zeta.resize(nP);
     for (int v = 0; v < nP; ++v) zeta[v] = sums[v].tensor();
@@ -262,21 +310,24 @@ void CrackSurface::run() {
 }
 
 void CrackSurface::iterate() {
+    // The queue holds exact values of v+ and, for nodes not evaluated yet, upper bounds
+    // (Gershgorin): a bound at the top is replaced by the exact value, so the node split is
+    // always the one with the largest v+ while most nodes never need an eigen-solve.
     std::vector<Mat3> zeta;
     computeAllSeparation(zeta);
     std::priority_queue<QueueEntry> queue;
-    int failing = 0;
+    std::vector<char> exact(points_.size(), 0);
+    int candidates = 0;
     for (int v = 0; v < int(points_.size()); ++v) {
         // A node fails only with at least two incident triangles.
-        if (vertexTris_[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
-        const PrincipalValue pv = largestEigen(zeta[v]);
-        if (pv.value > toughness_[v]) {
-            queue.push({pv.value, v, version_[v]});
-            ++failing;
-        }
+        if (vertexTris_[v].size() < 2) continue;
+        const double bound = largestEigenBound(zeta[v]);
+        if (bound <= toughness_[v]) continue;
+        queue.push({bound, v, version_[v]});
+        ++candidates;
     }
-    stats_.lastFailingNodes = failing;
-    stats_.maxFailingNodes = std::max(stats_.maxFailingNodes, failing);
+    stats_.lastFailingNodes = candidates;
+    stats_.maxFailingNodes = std::max(stats_.maxFailingNodes, candidates);
 
     std::vector<char> gaveUp(points_.size(), 0);
     std::vector<int> touched;
@@ -285,6 +336,13 @@ void CrackSurface::iterate() {
         const QueueEntry e = queue.top();
         queue.pop();
         if (e.version != version_[e.vertex] || gaveUp[e.vertex]) continue;
+        if (!exact[e.vertex]) {
+            // Still holds the iteration's tensor (its version is unchanged).
+            const PrincipalValue pv = largestEigen(zeta[e.vertex]);
+            exact[e.vertex] = 1;
+            if (pv.value > toughness_[e.vertex]) queue.push({pv.value, e.vertex, version_[e.vertex]});
+            continue;
+        }
         const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
         if (!(pv.value > toughness_[e.vertex])) continue;
         touched.clear();
@@ -298,10 +356,12 @@ void CrackSurface::iterate() {
         std::sort(touched.begin(), touched.end());
         touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
         gaveUp.resize(points_.size(), 0);
+        exact.resize(points_.size(), 0);
         version_.resize(points_.size(), 0);
         for (int w : touched) {
             ++version_[w];
             gaveUp[w] = 0;
+            exact[w] = 1;
             if (vertexTris_[w].size() < 2) continue;
             const Mat3 z = separationTensor(w);
             if (largestEigenBound(z) <= toughness_[w]) continue;
@@ -317,31 +377,55 @@ void CrackSurface::relax(int steps) {
     if (steps <= 0 || params_.relaxationRate == 0.0) return;
     const int nP = int(points_.size()), nT = int(tris_.size());
     const double dt = params_.relaxationRate;
-    std::vector<Vec3> force(nP, Vec3::Zero()), next(nP, Vec3::Zero());
+    // Flat copies of what the loop reads: g (grad b_i, 6), D (toWorld, 6), area.
+    struct Element {
+        double g[3][2];   // grad b_i
+        double ag[3][2];  // -A grad b_i
+        double D[3][2];
+    };
+    std::vector<Element> el(nT);
     for (int t = 0; t < nT; ++t) {
-        const Mat2 s = stress(t);
-        for (int c = 0; c < 3; ++c) force[tris_[t][c]] += cornerForce(ops_[t], s, c);
+        for (int i = 0; i < 3; ++i)
+            for (int l = 0; l < 2; ++l) {
+                el[t].g[i][l] = ops_[t].gradients(i, l);
+                el[t].ag[i][l] = -ops_[t].area * ops_[t].gradients(i, l);
+                el[t].D[i][l] = ops_[t].toWorld(i, l);
+            }
     }
+    // Adds the forces of element e with stress (sxx, sxy, syy) on its corners (3.8).
+    auto addForces = [](const Element& e, const Triangle& tri, double sxx, double sxy, double syy, double* force) {
+        for (int c = 0; c < 3; ++c) {
+            const double a0 = sxx * e.ag[c][0] + sxy * e.ag[c][1];
+            const double a1 = sxy * e.ag[c][0] + syy * e.ag[c][1];
+            double* f = force + 3 * std::size_t(tri[c]);
+            for (int r = 0; r < 3; ++r) f[r] += e.D[r][0] * a0 + e.D[r][1] * a1;
+        }
+    };
+    std::vector<double> force(3 * std::size_t(nP), 0.0), next(3 * std::size_t(nP), 0.0);
+    for (int t = 0; t < nT; ++t) addForces(el[t], tris_[t], sigma_[t](0), sigma_[t](1), sigma_[t](2), force.data());
     for (int step = 0; step < steps; ++step) {
         const bool last = step + 1 == steps;
-        if (!last) std::fill(next.begin(), next.end(), Vec3::Zero());
+        if (!last) std::fill(next.begin(), next.end(), 0.0);
         for (int t = 0; t < nT; ++t) {
-            const ElementOperator& op = ops_[t];
+            const Element& e = el[t];
             const Triangle& tri = tris_[t];
-            // Green-strain change for the virtual displacements d_i = dt F_i (3.14, 3.15).
-            Mat2 dEps = Mat2::Zero();
+            // Green-strain change for the virtual displacements d_i = dt F_i (3.14, 3.15):
+            // d eps = sym( sum_i grad b_i (D^T d_i)^T ).
+            double exx = 0, exy = 0, eyx = 0, eyy = 0;
             for (int c = 0; c < 3; ++c) {
-                const Vec2 dLocal = op.toWorld.transpose() * (dt * force[tri[c]]);
-                dEps += op.gradients.row(c).transpose() * dLocal.transpose();
+                const double* f = force.data() + 3 * std::size_t(tri[c]);
+                const double d0 = dt * (e.D[0][0] * f[0] + e.D[1][0] * f[1] + e.D[2][0] * f[2]);
+                const double d1 = dt * (e.D[0][1] * f[0] + e.D[1][1] * f[1] + e.D[2][1] * f[2]);
+                exx += e.g[c][0] * d0;
+                exy += e.g[c][0] * d1;
+                eyx += e.g[c][1] * d0;
+                eyy += e.g[c][1] * d1;
             }
             Vec3& s = sigma_[t];
-            s(0) += dEps(0, 0);
-            s(1) += 0.5 * (dEps(0, 1) + dEps(1, 0));
-            s(2) += dEps(1, 1);
-            if (!last) {
-                const Mat2 sm = unpack(s);
-                for (int c = 0; c < 3; ++c) next[tri[c]] += cornerForce(op, sm, c);
-            }
+            s(0) += exx;
+            s(1) += 0.5 * (exy + eyx);
+            s(2) += eyy;
+            if (!last) addForces(e, tri, s(0), s(1), s(2), next.data());
         }
         if (!last) force.swap(next);
     }

@@ -71,7 +71,7 @@ StressParts splitStress(const Mat2& sigma) {
     StressParts parts;
     const double a = sigma(0, 0), b = 0.5 * (sigma(0, 1) + sigma(1, 0)), c = sigma(1, 1);
     const double mean = 0.5 * (a + c);
-    const double radius = std::hypot(0.5 * (a - c), b);
+    const double radius = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
     const double high = mean + radius, low = mean - radius;
     Mat2 sym;
     sym << a, b, b, c;

@@ -33,10 +33,27 @@ void openCracks(const CrackSurface& cs, double width, std::vector<Vec3>& points)
             direction[b] += inward;
         }
     }
+    std::vector<Vec3> move(points.size(), Vec3::Zero());
     for (int v = 0; v < int(points.size()); ++v) {
         if (copyCount[origin[v]] < 2 || !(direction[v].norm() > 1e-12)) continue;
-        points[v] += 0.5 * width * direction[v].normalized();
+        move[v] = 0.5 * width * direction[v].normalized();
     }
+    // Narrow triangles at the crack cannot take the full move: halve the moves of the
+    // corners of any triangle that would keep less than a fifth of its area (or flip).
+    for (int round = 0; round < 30; ++round) {
+        bool changed = false;
+        for (int t = 0; t < int(tris.size()); ++t) {
+            const Triangle& tri = tris[t];
+            if (move[tri[0]].isZero() && move[tri[1]].isZero() && move[tri[2]].isZero()) continue;
+            const Vec3 a = points[tri[0]] + move[tri[0]], b = points[tri[1]] + move[tri[1]], c = points[tri[2]] + move[tri[2]];
+            const double area = 0.5 * (b - a).cross(c - a).dot(cs.frame(t).n);
+            if (area >= 0.2 * cs.frame(t).area) continue;
+            for (int k : tri) move[k] *= round < 29 ? 0.5 : 0.0;
+            changed = true;
+        }
+        if (!changed) break;
+    }
+    for (int v = 0; v < int(points.size()); ++v) points[v] += move[v];
 }
 
 }  // namespace

@@ -1,1 +1,435 @@
+// Crack growth on planar test meshes: directions, networks, topology, the clamp,
+// reproducibility, crack sets and the output fields.
+#include "crevasse/cracks/crackSurface.hpp"
+#include "crevasse/cracks/output.hpp"
+#include "crevasse/cracks/testMeshes.hpp"
+#include "crevasse/surface/checks.hpp"
+#include "crevasse/surface/io.hpp"
+#include "crevasse/surface/weld.hpp"
+
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+
+using namespace crevasse;
+using namespace crevasse::cracks;
+
+namespace {
+
+constexpr int kCells = 40;
+constexpr double kSpacing = 1.0 / kCells;
+
+CrackParameters isotropic(int iterations = 150) {
+    CrackParameters p;
+    p.toughness = 0.9 * kSpacing;  // v+ of an interior node is about stress x spacing
+    p.iterations = iterations;
+    p.seed = 3;
+    return p;
+}
+
+CrackParameters directionalX(int iterations = 120) {
+    CrackParameters p = isotropic(iterations);
+    p.stress.type = StressSource::Type::directional;
+    p.stress.direction = Vec3::UnitX();
+    return p;
+}
+
+TriangleMesh irregularSquare(std::uint64_t seed = 11) { return jitteredGrid(kCells, 1.0, 0.3, seed, true); }
+
+struct CrackGeometry {
+    double length = 0.0;
+    std::map<int, double> lengthById;
+    std::vector<std::array<Vec3, 2>> segments;
+};
+
+CrackGeometry geometryOf(const TriangleMesh& out) {
+    CrackGeometry g;
+    const Field& ids = out.lineData.at("crackId");
+    for (std::size_t i = 0; i < out.lines.size(); ++i) {
+        const Vec3 a = out.points[out.lines[i][0]], b = out.points[out.lines[i][1]];
+        g.length += (b - a).norm();
+        g.lengthById[int(ids.values[i])] += (b - a).norm();
+        g.segments.push_back({a, b});
+    }
+    return g;
+}
+
+bool onSquareBoundary(const Vec3& p) {
+    return p.x() == 0.0 || p.y() == 0.0 || std::abs(p.x() - 1.0) < 1e-12 || std::abs(p.y() - 1.0) < 1e-12;
+}
+
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * ab)).norm();
+}
+
+}  // namespace
+
+// Directional stress along x: cracks open against x, so they run along y.
+TEST(CrackGrowth, DirectionalStressCracksRunPerpendicularToTheStress) {
+    CrackSurface cs(irregularSquare(), directionalX());
+    cs.run();
+    const CrackGeometry g = geometryOf(crackOutputMesh(cs));
+    double aligned = 0.0;
+    for (const auto& s : g.segments) {
+        const Vec3 d = s[1] - s[0];
+        const double angleToY = std::acos(std::min(1.0, std::abs(d.normalized().y()))) * 180.0 / 3.14159265358979;
+        if (angleToY <= 20.0) aligned += d.norm();
+    }
+    std::cout << "[ facts    ] crack length " << g.length << ", within 20 deg of y: " << aligned / g.length << "\n";
+    EXPECT_GT(g.length, 5.0);  // several crack lengths across the unit square
+    EXPECT_GE(aligned / g.length, 0.8) << "aligned " << aligned << " of " << g.length;
+}
+
+// Isotropic stress: an irregular network; the cut mesh is a manifold whose boundary is the
+// square's boundary plus pairs of coincident crack edges.
+TEST(CrackGrowth, IsotropicStressFormsAManifoldNetwork) {
+    const TriangleMesh input = irregularSquare();
+    CrackSurface cs(input, isotropic());
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs);
+    const MeshReport report = checkMesh(out);
+    EXPECT_TRUE(report.isClean()) << describe(report);
+
+    // Boundary edges: on the square's sides, or crack edges, and every crack edge twice
+    // (two coincident boundary edges between different copies).
+    const EdgeTable edges = buildEdgeTable(out);
+    std::map<std::pair<int, int>, int> crackSides;
+    const auto& origin = cs.pointOrigin();
+    int boundary = 0;
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        if (!edges.isBoundary(int(e))) {
+            EXPECT_FALSE(cs.isCrackEdge(edges.edges[e].a, edges.edges[e].b));
+            continue;
+        }
+        ++boundary;
+        const int a = edges.edges[e].a, b = edges.edges[e].b;
+        if (cs.isCrackEdge(a, b)) {
+            ++crackSides[{std::min(origin[a], origin[b]), std::max(origin[a], origin[b])}];
+        } else {
+            EXPECT_TRUE(onSquareBoundary(out.points[a]) && onSquareBoundary(out.points[b]))
+                << "boundary edge (" << a << ", " << b << ") is neither a crack nor the square's side";
+        }
+    }
+    EXPECT_EQ(crackSides.size(), out.lines.size());
+    for (const auto& [key, sides] : crackSides) EXPECT_EQ(sides, 2);
+
+    // A network: cracks meet at junctions, and most of the length is in connected networks.
+    std::map<int, int> degree;  // crack point -> crack segments at it
+    for (const auto& l : out.lines) {
+        ++degree[l[0]];
+        ++degree[l[1]];
+    }
+    int junctions = 0;
+    for (const auto& [v, d] : degree) junctions += d >= 3;
+    const CrackGeometry g = geometryOf(out);
+    double largest = 0.0;
+    for (const auto& [id, len] : g.lengthById) largest = std::max(largest, len);
+    std::cout << "[ facts    ] " << out.lines.size() << " crack edges, length " << g.length << ", " << junctions
+              << " junctions, largest network " << largest / g.length << " of the length, " << g.lengthById.size()
+              << " networks, " << cs.tipVertices().size() << " tips, " << report.boundaryLoops.size()
+              << " boundary loops, " << report.components << " components\n";
+    EXPECT_GE(junctions, 20);
+    EXPECT_GT(largest, 0.5 * g.length) << "largest network " << largest << " of " << g.length;
+
+    for (int t = 0; t < cs.triangleCount(); ++t) ASSERT_TRUE(cs.stress(t).allFinite());
+    for (const Vec3& p : out.points) ASSERT_TRUE(p.allFinite());
+}
+
+// Splits carry the stress into the children rotated into their frames (3.11): without
+// relaxation a uniform world stress stays the same world stress in every child.
+TEST(CrackGrowth, SplitsKeepTheWorldStressOfTheParent) {
+    CrackParameters p = directionalX(30);
+    p.stress.direction = Vec3(1, 0.5, 0).normalized();
+    p.relaxationSteps = 0;
+    const TriangleMesh input = irregularSquare(5);
+    CrackSurface cs(input, p);
+    cs.run();
+    ASSERT_GT(cs.triangleCount(), int(input.triangles.size()) + 50);
+    const Mat3 expected = p.stress.direction * p.stress.direction.transpose();
+    for (int t = 0; t < cs.triangleCount(); ++t) EXPECT_NEAR((cs.worldStress(t) - expected).norm(), 0.0, 1e-12);
+}
+
+// A sliver next to the free boundary: the relaxation would blow its stress up (its
+// gradients are ~1e4 / spacing); the clamp keeps it bounded, and the run fails about as
+// many nodes as the same mesh without the sliver.
+TEST(CrackGrowth, ClampStopsASliverFromBreakingEverything) {
+    const TriangleMesh plain = irregularSquare(8);
+    TriangleMesh mesh = plain;
+    const int sliver = insertSliver(mesh, 2 * (kCells / 2), 1e-4);  // a triangle on the lower side
+    ASSERT_LT(triangleArea(mesh, sliver), 1e-4 * kSpacing * kSpacing);
+
+    CrackParameters p = isotropic(40);
+    p.toughness = 1.1 * kSpacing;
+    auto maxStressOf = [](const CrackSurface& cs, bool& finite) {
+        double m = 0.0;
+        finite = true;
+        for (int t = 0; t < cs.triangleCount(); ++t) {
+            finite = finite && cs.stress(t).allFinite();
+            if (finite) m = std::max(m, cs.stress(t).norm());
+        }
+        return m;
+    };
+    CrackSurface baseline(plain, p), clamped(mesh, p);
+    baseline.run();
+    clamped.run();
+    bool finite = true;
+    const double maxBaseline = maxStressOf(baseline, finite);
+    const double maxClamped = maxStressOf(clamped, finite);
+    EXPECT_TRUE(finite);
+    const int failingBaseline = baseline.countFailingNodes(), failing = clamped.countFailingNodes();
+    std::cout << "[ facts    ] no sliver: " << failingBaseline << " of " << baseline.pointCount()
+              << " nodes failing, max |sigma| " << maxBaseline << "; sliver, clamp on: " << failing << " failing, max |sigma| "
+              << maxClamped << "\n";
+    EXPECT_LT(failing, failingBaseline + 20 + failingBaseline / 10);
+    EXPECT_LT(failing, clamped.pointCount() / 10);
+    EXPECT_LT(maxClamped, 1.5 * maxBaseline);
+
+    // Without the clamp the same run breaks down (shows that the check above has teeth).
+    p.clampFactor = 0.0;
+    CrackSurface unclamped(mesh, p);
+    unclamped.run();
+    const double maxUnclamped = maxStressOf(unclamped, finite);
+    std::cout << "[ facts    ] sliver, clamp off: max |sigma| " << maxUnclamped << (finite ? "" : " (then NaN/inf)") << ", "
+              << unclamped.countFailingNodes() << " nodes failing\n";
+    EXPECT_TRUE(!finite || maxUnclamped > 100.0 * maxClamped) << maxUnclamped;
+}
+
+TEST(CrackGrowth, SameSeedGivesTheSameBytes) {
+    const TriangleMesh input = irregularSquare();
+    auto runToBytes = [&](std::uint64_t seed) {
+        CrackParameters p = isotropic(60);
+        p.seed = seed;
+        CrackSurface cs(input, p);
+        cs.run();
+        return writeMeshToBuffer(crackOutputMesh(cs), MeshFormat::vtp) + formatCrackSet(cs.crackSet());
+    };
+    const std::string a = runToBytes(5), b = runToBytes(5), c = runToBytes(6);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+}
+
+// Larger alpha: the tips carry more of the excess, cracks grow longer and fewer (3.12).
+TEST(CrackGrowth, PropagationMakesLongerCracks) {
+    auto meanLength = [](double alpha) {
+        CrackParameters p = directionalX(100);
+        p.toughness = 0.8 * kSpacing;
+        p.propagation = alpha;
+        CrackSurface cs(irregularSquare(), p);
+        cs.run();
+        // Length per crack start: count segments' end points of degree 1 (tips and ends) / 2.
+        const TriangleMesh out = crackOutputMesh(cs);
+        std::map<int, int> degree;
+        for (const auto& l : out.lines) {
+            ++degree[l[0]];
+            ++degree[l[1]];
+        }
+        int ends = 0;
+        for (const auto& [v, d] : degree) ends += d == 1;
+        return geometryOf(out).length / std::max(1, ends);
+    };
+    const double straight = meanLength(0.95), jagged = meanLength(0.0);
+    std::cout << "[ facts    ] length per crack end: alpha 0.95 " << straight << ", alpha 0 " << jagged << "\n";
+    EXPECT_GT(straight, 2.5 * jagged) << straight << " vs " << jagged;
+}
+
+// The crack set survives a text round trip, and re-cutting it on the welded (uncut) mesh
+// reproduces the same cut topology: the path crack tracking uses.
+TEST(CrackSets, RoundTripAndReopenOnTheWeldedMesh) {
+    CrackSurface cs(irregularSquare(), isotropic(50));
+    cs.run();
+    const CrackSet set = cs.crackSet();
+    ASSERT_GT(set.edges.size(), 50u);
+    const std::string text = formatCrackSet(set);
+    EXPECT_EQ(formatCrackSet(parseCrackSet(text, "set")), text);
+
+    const TriangleMesh cut = cs.cutMesh();
+    const TriangleMesh welded = weldPoints(cut, 0.0);
+    ASSERT_LT(welded.points.size(), cut.points.size());
+    CrackSurface reopened(welded, isotropic(0));
+    EXPECT_EQ(reopened.applyCrackSet(set), 0);
+    EXPECT_EQ(reopened.pointCount(), cs.pointCount());
+    EXPECT_EQ(reopened.crackEdges().size(), cs.crackEdges().size());
+    EXPECT_EQ(reopened.tipVertices().size(), cs.tipVertices().size());
+    EXPECT_EQ(checkMesh(reopened.cutMesh()).boundaryLoops.size(), checkMesh(cut).boundaryLoops.size());
+    EXPECT_EQ(formatCrackSet(reopened.crackSet()), text);
+}
+
+// Continue growing from a saved state: the output's crackStress plus the crack set.
+TEST(CrackSets, ContinueFromTheOutput) {
+    CrackSurface first(irregularSquare(), isotropic(40));
+    first.run();
+    const TriangleMesh out = crackOutputMesh(first);
+    const CrackSet set = first.crackSet();
+
+    CrackParameters p = isotropic(40);
+    p.stress.type = StressSource::Type::field;
+    p.stress.fieldName = "crackStress";
+    CrackSurface next(out, p);
+    EXPECT_EQ(next.applyCrackSet(set), 0);
+    for (int t = 0; t < first.triangleCount(); ++t)
+        ASSERT_NEAR((next.worldStress(t) - first.worldStress(t)).norm(), 0.0, 1e-12);
+    const std::size_t before = next.crackEdges().size();
+    EXPECT_EQ(before, first.crackEdges().size());
+    next.run();
+    EXPECT_GT(next.crackEdges().size(), before + 100);
+    // The earlier cracks are all still there.
+    const CrackSet grown = next.crackSet();
+    auto key = [](const Vec3& a, const Vec3& b) {
+        std::array<double, 6> k{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+        if (std::make_tuple(a.x(), a.y(), a.z()) > std::make_tuple(b.x(), b.y(), b.z()))
+            k = {b.x(), b.y(), b.z(), a.x(), a.y(), a.z()};
+        return k;
+    };
+    std::set<std::array<double, 6>> grownKeys;
+    for (const auto& e : grown.edges) grownKeys.insert(key(grown.points[e.a], grown.points[e.b]));
+    for (const auto& e : set.edges) EXPECT_TRUE(grownKeys.count(key(set.points[e.a], set.points[e.b])));
+}
+
+TEST(CrackOutput, DistanceFieldIsTheDistanceToTheNearestCrackEdge) {
+    CrackSurface cs(irregularSquare(), directionalX(40));
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs);
+    const CrackGeometry g = geometryOf(out);
+    ASSERT_FALSE(g.segments.empty());
+    const Field& d = out.pointData.at("crackDistance");
+    double maxError = 0.0, maxDistance = 0.0;
+    for (std::size_t v = 0; v < out.points.size(); ++v) {
+        double best = 1e300;
+        for (const auto& s : g.segments) best = std::min(best, segmentDistance(out.points[v], s[0], s[1]));
+        maxError = std::max(maxError, std::abs(best - d.values[v]));
+        maxDistance = std::max(maxDistance, best);
+    }
+    EXPECT_LT(maxError, 1e-12);
+    EXPECT_GT(maxDistance, 2 * kSpacing);
+    for (const auto& l : out.lines) EXPECT_EQ(d.values[l[0]], 0.0);
+    // Crack lengths per line cell: the sum over a crack's cells.
+    const Field& ids = out.lineData.at("crackId");
+    const Field& lengths = out.lineData.at("crackLength");
+    for (std::size_t i = 0; i < out.lines.size(); ++i)
+        EXPECT_NEAR(lengths.values[i], g.lengthById.at(int(ids.values[i])), 1e-12);
+}
+
+TEST(CrackOutput, OpeningMovesTheTwoSidesApart) {
+    CrackSurface cs(irregularSquare(), directionalX(40));
+    cs.run();
+    const double width = 0.2 * kSpacing;
+    const TriangleMesh closed = crackOutputMesh(cs), open = crackOutputMesh(cs, {width});
+    const auto& origin = cs.pointOrigin();
+    std::map<int, std::vector<int>> copies;
+    for (int v = 0; v < cs.pointCount(); ++v) copies[origin[v]].push_back(v);
+    std::vector<double> gaps;
+    for (const auto& [o, vs] : copies) {
+        if (vs.size() != 2) continue;
+        const double gap = (open.points[vs[0]] - open.points[vs[1]]).norm();
+        EXPECT_LT(gap, 1.0 * width + 1e-12);
+        gaps.push_back(gap);
+    }
+    ASSERT_GT(gaps.size(), 20u);
+    std::sort(gaps.begin(), gaps.end());
+    EXPECT_GT(gaps[gaps.size() / 2], 0.8 * width);  // most copies open by about the width
+    for (int v : cs.tipVertices()) EXPECT_EQ((open.points[v] - closed.points[v]).norm(), 0.0);
+    // Opening flips no triangle and keeps at least a fifth of each area.
+    for (int t = 0; t < int(open.triangles.size()); ++t) {
+        EXPECT_GT(triangleNormal(open, t).z(), 0.0);
+        EXPECT_GE(triangleArea(open, t), 0.2 * triangleArea(closed, t) * (1 - 1e-9));
+    }
+}
+
+TEST(CrackStress, FieldSourceRotatesTheTensorIntoEachFrame) {
+    TriangleMesh mesh = irregularSquare(4);
+    const Vec3 d = Vec3(0.6, 0.8, 0.0);
+    Field stress = makeField(FieldKind::symmTensor, mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const double v[6] = {d.x() * d.x(), d.x() * d.y(), 0.0, d.y() * d.y(), 0.0, 5.0};  // zz is out of plane
+        for (int k = 0; k < 6; ++k) stress.values[t * 6 + k] = 2.0 * v[k];
+    }
+    mesh.triangleData["stress"] = stress;
+    CrackParameters field = isotropic(0), directional = isotropic(0);
+    field.stress.type = StressSource::Type::field;
+    directional.stress.type = StressSource::Type::directional;
+    directional.stress.direction = d;
+    directional.stress.magnitude = 2.0;
+    const CrackSurface a(mesh, field), b(mesh, directional);
+    for (int t = 0; t < a.triangleCount(); ++t) EXPECT_NEAR((a.stress(t) - b.stress(t)).norm(), 0.0, 1e-12);
+
+    // Point data is averaged onto the triangles when there is no triangle field.
+    TriangleMesh onPoints = irregularSquare(4);
+    Field ps = makeField(FieldKind::symmTensor, onPoints.points.size());
+    for (std::size_t v = 0; v < onPoints.points.size(); ++v) ps.values[v * 6 + 0] = onPoints.points[v].x();
+    onPoints.pointData["stress"] = ps;
+    const CrackSurface c(onPoints, field);
+    for (int t = 0; t < c.triangleCount(); ++t) {
+        const Mat3 s = c.worldStress(t);
+        EXPECT_NEAR(s(0, 0), triangleCentre(onPoints, t).x(), 1e-12);
+    }
+}
+
+TEST(CrackInput, BadInputIsRejectedWithAClearMessage) {
+    auto message = [](const TriangleMesh& mesh, const CrackParameters& p) -> std::string {
+        try {
+            CrackSurface cs(mesh, p);
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+        return "";
+    };
+    const TriangleMesh good = jitteredGrid(4, 1.0, 0.2, 1);
+    CrackParameters field = isotropic(1);
+    field.stress.type = StressSource::Type::field;
+    EXPECT_NE(message(good, field).find("no symmetric-tensor field 'stress'"), std::string::npos);
+
+    CrackParameters p = isotropic(1);
+    p.toughness = 0.0;
+    EXPECT_NE(message(good, p).find("toughness"), std::string::npos);
+    p = isotropic(1);
+    p.propagation = 1.5;
+    EXPECT_NE(message(good, p).find("propagation"), std::string::npos);
+
+    TriangleMesh fin = good;  // a third triangle on the edge that triangles 0 and 1 share
+    std::vector<int> shared;
+    for (int a : fin.triangles[0])
+        if (cornerOf(fin.triangles[1], a) >= 0) shared.push_back(a);
+    ASSERT_EQ(shared.size(), 2u);
+    fin.points.emplace_back(0.1, 0.1, 1.0);
+    fin.triangles.push_back({shared[0], shared[1], int(fin.points.size()) - 1});
+    EXPECT_NE(message(fin, isotropic(1)).find("non-manifold"), std::string::npos) << message(fin, isotropic(1));
+    TriangleMesh flipped = good;
+    std::swap(flipped.triangles[3][0], flipped.triangles[3][1]);
+    EXPECT_NE(message(flipped, isotropic(1)).find("oriented inconsistently"), std::string::npos);
+    TriangleMesh nan = good;
+    nan.points[2].x() = std::nan("");
+    EXPECT_NE(message(nan, isotropic(1)).find("point 2 is not finite"), std::string::npos);
+    TriangleMesh flat = good;
+    flat.points[6] = flat.points[5];
+    EXPECT_NE(message(flat, isotropic(1)).find("degenerate"), std::string::npos);
+    TriangleMesh bowtie;  // two triangles sharing only point 0
+    bowtie.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)};
+    bowtie.triangles = {{0, 1, 2}, {0, 3, 4}};
+    EXPECT_NE(message(bowtie, isotropic(1)).find("non-manifold vertex"), std::string::npos);
+    EXPECT_NE(message(TriangleMesh{}, isotropic(1)).find("no triangles"), std::string::npos);
+}
+
+TEST(CrackSets, MalformedFilesNameTheLine) {
+    auto message = [](const std::string& text) -> std::string {
+        try {
+            parseCrackSet(text, "c.txt");
+        } catch (const CrackInputError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_EQ(message("crevasseCrackSet 1\npoints 0\nedges 0\ntips 0\n"), "");
+    EXPECT_NE(message("hello\n").find("c.txt: line 1: not a crack set"), std::string::npos);
+    EXPECT_NE(message("crevasseCrackSet 1\npoints 2\n0 0 0\n1 1 x\n").find("c.txt: line 4: point 1"), std::string::npos);
+    EXPECT_NE(message("crevasseCrackSet 1\npoints 1\n0 0 0\nedges 1\n0 3 0\n").find("line 5: edge 0: point index out of range"),
+              std::string::npos);
+    EXPECT_NE(message("crevasseCrackSet 1\npoints 99999999\n").find("larger than the file"), std::string::npos);
+    EXPECT_NE(message("crevasseCrackSet 1\npoints 1\n0 0 0\n").find("unexpected end of file"), std::string::npos);
+}

@@ -1,1 +1,104 @@
+// The OpenFOAM-style parameter dictionary.
+#include "crevasse/cracks/dictionary.hpp"
+#include "crevasse/cracks/parameters.hpp"
+
 #include <gtest/gtest.h>
+
+using namespace crevasse;
+using namespace crevasse::cracks;
+
+namespace {
+
+std::string errorOf(const std::string& text) {
+    try {
+        readParameters(Dictionary::parse(text, "crackDict"));
+    } catch (const DictionaryError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(CrackDictionary, ReadsAllParameters) {
+    const std::string text = R"(
+FoamFile { version 2.0; format ascii; class dictionary; object crackDict; }
+/* the thesis presets,
+   with a directional load */
+stress
+{
+    type      directional;   // sigma = d d^T
+    direction (2 0 0);
+    magnitude 3;
+}
+toughness 0.05; iterations 20; splitsPerIteration 4; relaxationSteps 7;
+relaxationRate 1e-3; propagation 0.5; snapAngle 10; boundarySnapAngle 20;
+clampFactor 4; toughnessVariation 0; seed 42; openWidth 0.01;
+)";
+    const CrackParameters p = readParameters(Dictionary::parse(text, "crackDict"));
+    EXPECT_EQ(p.stress.type, StressSource::Type::directional);
+    EXPECT_EQ(p.stress.direction, Vec3(1, 0, 0));
+    EXPECT_EQ(p.stress.magnitude, 3.0);
+    EXPECT_EQ(p.toughness, 0.05);
+    EXPECT_EQ(p.iterations, 20);
+    EXPECT_EQ(p.splitsPerIteration, 4);
+    EXPECT_EQ(p.relaxationSteps, 7);
+    EXPECT_EQ(p.relaxationRate, 1e-3);
+    EXPECT_EQ(p.propagation, 0.5);
+    EXPECT_EQ(p.snapAngleDeg, 10.0);
+    EXPECT_EQ(p.boundarySnapAngleDeg, 20.0);
+    EXPECT_EQ(p.clampFactor, 4.0);
+    EXPECT_EQ(p.toughnessVariation, 0.0);
+    EXPECT_EQ(p.seed, 42u);
+    EXPECT_EQ(p.openWidth, 0.01);
+
+    const CrackParameters field =
+        readParameters(Dictionary::parse("stress { type field; field sigma; scale 2; }", "d"));
+    EXPECT_EQ(field.stress.type, StressSource::Type::field);
+    EXPECT_EQ(field.stress.fieldName, "sigma");
+    EXPECT_EQ(field.stress.scale, 2.0);
+    const CrackParameters defaults = readParameters(Dictionary::parse("", "d"));
+    EXPECT_EQ(defaults.toughness, 0.02);
+    EXPECT_EQ(defaults.propagation, 0.95);
+    EXPECT_EQ(defaults.splitsPerIteration, 6);
+    EXPECT_EQ(defaults.relaxationRate, 0.005);
+    EXPECT_EQ(defaults.relaxationSteps, 3);
+    EXPECT_EQ(defaults.iterations, 150);
+    EXPECT_EQ(defaults.clampFactor, 8.0);
+}
+
+TEST(CrackDictionary, ErrorsNameFileLineAndKeyword) {
+    EXPECT_EQ(errorOf("toughness 0;"), "crackDict: line 1: keyword 'toughness': must be > 0");
+    EXPECT_EQ(errorOf("\n\ntoughness -1;"), "crackDict: line 3: keyword 'toughness': must be > 0");
+    EXPECT_EQ(errorOf("propagation 1.5;"), "crackDict: line 1: keyword 'propagation': must lie in [0, 1]");
+    EXPECT_EQ(errorOf("propagation -0.1;"), "crackDict: line 1: keyword 'propagation': must lie in [0, 1]");
+    EXPECT_EQ(errorOf("toughness abc;"), "crackDict: line 1: keyword 'toughness': expected one number");
+    EXPECT_EQ(errorOf("iterations 1.5;"), "crackDict: line 1: keyword 'iterations': expected an integer, got '1.5'");
+    EXPECT_EQ(errorOf("toughness 0.1\niterations 3;"),
+              "crackDict: line 1: keyword 'toughness': expected one number");
+    EXPECT_EQ(errorOf("toughness 0.1"), "crackDict: line 1: keyword 'toughness': missing ';'");
+    EXPECT_EQ(errorOf("tougness 0.1;").rfind("crackDict: line 1: keyword 'tougness': unknown keyword", 0), 0u);
+    EXPECT_EQ(errorOf("seed 1;\nseed 2;"), "crackDict: line 2: keyword 'seed' given twice (first on line 1)");
+    EXPECT_EQ(errorOf("stress\n{\n  type twisted;\n}"),
+              "crackDict: line 3: keyword 'type': unknown stress type 'twisted' (isotropic, directional, field)");
+    EXPECT_EQ(errorOf("stress { type directional; direction (1 0); }"),
+              "crackDict: line 1: keyword 'direction': expected 3 components (x y z)");
+    EXPECT_EQ(errorOf("stress { type directional; direction (0 0 0); }"),
+              "crackDict: line 1: keyword 'direction': must not be the zero vector");
+    EXPECT_EQ(errorOf("stress { magnitude 2; }"), "crackDict: line 1: keyword 'type' is missing");
+    EXPECT_EQ(errorOf("stress 1;"), "crackDict: line 1: keyword 'stress': expected a sub-dictionary { ... }");
+    EXPECT_EQ(errorOf("stress { type isotropic;"), "crackDict: line 1: sub-dictionary opened here is not closed with '}'");
+    EXPECT_EQ(errorOf("/* open"), "crackDict: line 1: unterminated /* comment");
+    EXPECT_EQ(errorOf("clampFactor 0.5;"), "crackDict: line 1: keyword 'clampFactor': must be 0 (no clamp) or >= 1");
+    EXPECT_EQ(errorOf("splitsPerIteration 0;"), "crackDict: line 1: keyword 'splitsPerIteration': must be >= 1");
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("clampFactor 0; // no clamp", "d")));
+}
+
+TEST(CrackDictionary, MissingFileIsAnError) {
+    try {
+        readParametersFile("/nonexistent/crackDict");
+        FAIL();
+    } catch (const DictionaryError& e) {
+        EXPECT_EQ(std::string(e.what()), "/nonexistent/crackDict: cannot open dictionary file");
+    }
+}

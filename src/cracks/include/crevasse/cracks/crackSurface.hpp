@@ -65,8 +65,8 @@ struct CrackStatistics {
     int iterations = 0;
     int splits = 0;
     int failedSplits = 0;       // queue entries that could not be split
-    int lastFailingNodes = 0;   // nodes above their toughness at the start of the last iteration
-    int maxFailingNodes = 0;    // the largest such count over all iterations
+    int lastFailingNodes = 0;   // candidates (eigenvalue bound above toughness) at the start of the last iteration
+    int maxFailingNodes = 0;    // the largest such count over all iterations (exact count: countFailingNodes)
 };
 
 class CrackSurface {

@@ -15,7 +15,8 @@
 //                          field crackStress; }` continues from this state
 // With openWidth > 0 the copies of every split point are moved apart, each by
 // openWidth / 2 along the mean in-plane normal of its crack edges into its own side; tips
-// stay, so cracks open as wedges.
+// stay, so cracks open as wedges. Where a narrow triangle at the crack would keep less than
+// a fifth of its area, the moves of its corners are halved (repeatedly): no triangle flips.
 //
 // Crack set file (text, one record per line, '#' starts a comment line):
 //   crevasseCrackSet 1
