@@ -44,6 +44,7 @@ std::vector<std::vector<int>> boundaryLoopsOf(const TriangleMesh& analysed, cons
             incident[std::size_t(table.edges[e].b)].push_back(e);
         }
     std::vector<char> used(table.edges.size(), 0);
+    std::vector<std::size_t> cursor(analysed.points.size(), 0);
     std::vector<std::vector<int>> loops;
     for (int start : boundaryEdges) {
         if (used[std::size_t(start)]) continue;
@@ -55,12 +56,12 @@ std::vector<std::vector<int>> boundaryLoopsOf(const TriangleMesh& analysed, cons
         std::vector<int> loop{first};
         while (current != first) {
             loop.push_back(current);
+            // Each point's list is scanned once overall (cursor), so high-degree points stay linear.
             int nextEdge = -1;
-            for (int e : incident[std::size_t(current)])
-                if (!used[std::size_t(e)]) {
-                    nextEdge = e;
-                    break;
-                }
+            auto& list = incident[std::size_t(current)];
+            std::size_t& at = cursor[std::size_t(current)];
+            while (at < list.size() && used[std::size_t(list[at])]) ++at;
+            if (at < list.size()) nextEdge = list[at];
             if (nextEdge < 0) break;  // broken boundary: keep the open chain
             used[std::size_t(nextEdge)] = 1;
             current = table.edges[nextEdge].a == current ? table.edges[nextEdge].b : table.edges[nextEdge].a;

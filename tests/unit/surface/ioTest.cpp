@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -29,6 +30,16 @@ std::string tempDir() {
     }();
     return dir;
 }
+
+// Removes this process's scratch directory after the tests.
+class ScratchCleanup : public testing::Environment {
+public:
+    void TearDown() override {
+        std::error_code ignored;
+        std::filesystem::remove_all(tempDir(), ignored);
+    }
+};
+testing::Environment* const scratchCleanup = testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 void writeText(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
