@@ -1,0 +1,299 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: free-surface extraction for OpenFOAM
+\*---------------------------------------------------------------------------*/
+
+#include "freeSurfaceExtraction.H"
+#include "volFields.H"
+#include "pointFields.H"
+#include "volPointInterpolation.H"
+#include "isoSurfaceTopo.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+// How far values are kept off the iso value (alpha is of order 1)
+const scalar offIso = 1e-6;
+
+// A field of the current time; FatalError naming it when it is not there
+template<class FieldType>
+tmp<FieldType> readField(const fvMesh& mesh, const word& name)
+{
+    IOobject io
+    (
+        name,
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!returnReduce(io.typeHeaderOk<FieldType>(true), andOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "Field " << name << " (" << FieldType::typeName
+            << ") not found in time " << mesh.time().timeName()
+            << " of case " << mesh.time().globalPath()
+            << exit(FatalError);
+    }
+
+    return tmp<FieldType>::New(io, mesh);
+}
+
+
+// Values within offIso of iso are moved offIso away from it, keeping side
+void keepOffIso(scalarField& values, const scalar iso)
+{
+    for (scalar& v : values)
+    {
+        if (mag(v - iso) < offIso)
+        {
+            v = (v >= iso) ? iso + offIso : iso - offIso;
+        }
+    }
+}
+
+
+// Per cell the mean of its points' values
+scalarField cellMeanOfPoints(const fvMesh& mesh, const scalarField& pVals)
+{
+    const labelListList& cellPoints = mesh.cellPoints();
+    scalarField cVals(mesh.nCells());
+    forAll(cVals, celli)
+    {
+        const labelList& pts = cellPoints[celli];
+        scalar sum = 0;
+        for (const label pointi : pts)
+        {
+            sum += pVals[pointi];
+        }
+        cVals[celli] = sum/pts.size();
+    }
+    return cVals;
+}
+
+
+// Position of a tet corner in isoSurfaceTopo's encoding: mesh point
+// label, or nPoints + cell label for a cell centre
+inline const point& cornerPosition(const fvMesh& mesh, const label v)
+{
+    return v < mesh.nPoints()
+        ? mesh.points()[v]
+        : mesh.cellCentres()[v - mesh.nPoints()];
+}
+
+inline scalar cornerValue
+(
+    const fvMesh& mesh,
+    const scalarField& cVals,
+    const scalarField& pVals,
+    const label v
+)
+{
+    return v < mesh.nPoints() ? pVals[v] : cVals[v - mesh.nPoints()];
+}
+
+
+// Triangles as label triples, turned so normals point out of the dense phase
+labelList orientedTriangles
+(
+    const fvMesh& mesh,
+    const isoSurfaceTopo& iso,
+    const scalarField& cVals,
+    const scalarField& pVals
+)
+{
+    const pointField& pts = iso.points();
+    const edgeList& pointToVerts = iso.pointToVerts();
+    const List<face>& faces = iso.surfFaces();
+
+    labelList tris(3*faces.size());
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        if (f.size() != 3)
+        {
+            FatalErrorInFunction
+                << "isoSurfaceTopo gave a face with " << f.size()
+                << " points" << abort(FatalError);
+        }
+
+        // Sum over the vertices of (dense corner of its edge - vertex)
+        vector towardsDense(Zero);
+        for (const label pointi : f)
+        {
+            const edge& e = pointToVerts[pointi];
+            const label dense =
+                cornerValue(mesh, cVals, pVals, e[0]) > iso.isoValue()
+              ? e[0] : e[1];
+            towardsDense += cornerPosition(mesh, dense) - pts[pointi];
+        }
+
+        const vector n = (pts[f[1]] - pts[f[0]]) ^ (pts[f[2]] - pts[f[0]]);
+        const bool flip = (n & towardsDense) > 0;
+
+        tris[3*facei] = f[0];
+        tris[3*facei + 1] = flip ? f[2] : f[1];
+        tris[3*facei + 2] = flip ? f[1] : f[2];
+    }
+    return tris;
+}
+
+
+// The stress in the cells that the settings ask for
+tmp<volSymmTensorField> cellStress
+(
+    const fvMesh& mesh,
+    const freeSurfaceSettings& settings,
+    const volVectorField& U
+)
+{
+    typedef freeSurfaceSettings::stressType stressType;
+
+    switch (settings.stress)
+    {
+        case stressType::elastic:
+        {
+            return readField<volSymmTensorField>(mesh, settings.elasticName);
+        }
+
+        case stressType::pressureElastic:
+        {
+            tmp<volSymmTensorField> tsigma
+            (
+                readField<volSymmTensorField>(mesh, settings.elasticName)
+            );
+            tmp<volScalarField> tp
+            (
+                readField<volScalarField>(mesh, settings.pressureName)
+            );
+            return tmp<volSymmTensorField>::New
+            (
+                "pressureElasticStress",
+                tsigma() - tp()*symmTensor::I
+            );
+        }
+
+        case stressType::strainRate:
+        {
+            // sigma = -rho D dx^2/dt (SPEC 1a, thesis 2.5.2.5)
+            const scalar rho = settings.denseDensity(mesh.time());
+            const scalar dt =
+                settings.deltaT > 0 ? settings.deltaT : mesh.time().deltaTValue();
+
+            tmp<volSymmTensorField> tsigma
+            (
+                tmp<volSymmTensorField>::New
+                (
+                    "strainRateStress",
+                    symm(fvc::grad(U))*(-rho/dt)
+                )
+            );
+            volSymmTensorField& sigma = tsigma.ref();
+
+            const scalarField dxSqr(pow(mesh.V().field(), 2.0/3.0));
+            sigma.primitiveFieldRef() *= dxSqr;
+            forAll(sigma.boundaryField(), patchi)
+            {
+                const labelUList& faceCells =
+                    mesh.boundary()[patchi].faceCells();
+                symmTensorField& pf = sigma.boundaryFieldRef()[patchi];
+                forAll(pf, i)
+                {
+                    pf[i] *= dxSqr[faceCells[i]];
+                }
+            }
+            return tsigma;
+        }
+
+        case stressType::none:
+        break;
+    }
+    return tmp<volSymmTensorField>();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::freeSurfacePiece Foam::extractFreeSurface
+(
+    const fvMesh& mesh,
+    const freeSurfaceSettings& settings
+)
+{
+    const volPointInterpolation& pointInterp = volPointInterpolation::New(mesh);
+
+    tmp<volScalarField> talpha
+    (
+        readField<volScalarField>(mesh, settings.alphaName)
+    );
+    tmp<volVectorField> tU
+    (
+        readField<volVectorField>(mesh, settings.velocityName)
+    );
+    tmp<volSymmTensorField> tsigma(cellStress(mesh, settings, tU()));
+
+    freeSurfacePiece piece;
+    piece.denseVolume = sum(talpha().primitiveField()*mesh.V().field());
+    piece.maxAlpha = max(talpha().primitiveField());
+
+    scalarField pVals(pointInterp.interpolate(talpha())().primitiveField());
+    talpha.clear();
+    keepOffIso(pVals, settings.isoValue);
+    scalarField cVals(cellMeanOfPoints(mesh, pVals));
+    keepOffIso(cVals, settings.isoValue);
+
+    const isoSurfaceTopo iso
+    (
+        mesh,
+        cVals,
+        pVals,
+        settings.isoValue,
+        isoSurfaceBase::filterType::NONE
+    );
+
+    piece.points = iso.points();
+    piece.triangles = orientedTriangles(mesh, iso, cVals, pVals);
+
+    piece.pointVelocity = iso.interpolate
+    (
+        tU().primitiveField(),
+        pointInterp.interpolate(tU())().primitiveField()
+    );
+
+    if (tsigma.valid())
+    {
+        const symmTensorField pointStress
+        (
+            iso.interpolate
+            (
+                tsigma().primitiveField(),
+                pointInterp.interpolate(tsigma())().primitiveField()
+            )
+        );
+
+        const labelList& tris = piece.triangles;
+        piece.triangleStress.setSize(piece.nTriangles());
+        forAll(piece.triangleStress, trii)
+        {
+            piece.triangleStress[trii] =
+            (
+                pointStress[tris[3*trii]]
+              + pointStress[tris[3*trii + 1]]
+              + pointStress[tris[3*trii + 2]]
+            )/3.0;
+        }
+    }
+
+    return piece;
+}
+
+
+// ************************************************************************* //
