@@ -2,7 +2,6 @@
 // a flip is taken only where the new edge stays close to the input surface and the
 // new triangles face the way the old ones did, so the shape is kept.
 #include "crevasse/retile/steps.hpp"
-#include "crevasse/retile/surfaceDistance.hpp"
 
 #include <Eigen/Geometry>
 
@@ -29,7 +28,16 @@ Vec3 unitNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-int flipForQuality(EditableMesh& mesh, const SurfaceDistance& surface, double tolerance, int maxPasses) {
+int flipForQuality(EditableMesh& mesh, const SurfaceGeometry& g, const std::vector<int>& sourceTriangle,
+                   double tolerance, int maxPasses) {
+    LocalSurfaceSearch search(g);
+    // Distance of the new edge's midpoint from the input: searched around c's triangle
+    // within half the edge (c itself is that close), so a far-off sheet is never mistaken.
+    auto surfaceDistance = [&](int c, const Vec3& mid, double reach) {
+        double d = 0;
+        search.nearest(sourceTriangle[c], mid, reach, &d);
+        return d;
+    };
     const double minCos = std::cos(25.0 * M_PI / 180.0);
     int flips = 0;
     for (int pass = 0; pass < maxPasses; ++pass) {
@@ -53,7 +61,8 @@ int flipForQuality(EditableMesh& mesh, const SurfaceDistance& surface, double to
                 const Vec3 oldNormal = (unitNormal(pa, pb, pc) + unitNormal(pb, pa, pd)).normalized();
                 if (unitNormal(pa, pd, pc).dot(oldNormal) < minCos || unitNormal(pd, pb, pc).dot(oldNormal) < minCos)
                     continue;
-                if (surface.distance(0.5 * (pc + pd)) > tolerance) continue;
+                if (surfaceDistance(c, 0.5 * (pc + pd), 0.5 * (pc - pd).norm() * (1 + 1e-9) + tolerance) > tolerance)
+                    continue;
                 mesh.removeTriangle(t);
                 mesh.removeTriangle(other);
                 mesh.addTriangle({a, d, c});

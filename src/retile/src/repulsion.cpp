@@ -63,10 +63,12 @@ Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q) {
     for (int k = 0; k < 3; ++k)
         if (g.neighbours[t][k] == q.triangle) edge = k;
     if (edge < 0) {
-        double best = std::numeric_limits<double>::max();
+        // The edge q lies farthest beyond (largest signed distance from its line in
+        // t's plane): q is on its outer side, so the rotation does not mirror q.
+        double best = -std::numeric_limits<double>::max();
         for (int k = 0; k < 3; ++k) {
-            const double d = distanceToSegment(q.position, g.corner(t, k), g.corner(t, (k + 1) % 3));
-            if (d < best) {
+            const double d = (q.position - g.corner(t, k)).dot(g.edgeOutward[t][k]);
+            if (d > best) {
                 best = d;
                 edge = k;
             }
@@ -133,70 +135,127 @@ SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, cons
     return {clampInside(g, t, x, margin), t};
 }
 
-void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const std::vector<char>& movable,
-                   double radius, double damping) {
-    // Uniform grid with cells of the search radius: neighbours are in the 27 cells around.
-    auto cellOf = [radius](const Vec3& p) {
-        return Eigen::Vector3i(int(std::floor(p.x() / radius)), int(std::floor(p.y() / radius)),
-                               int(std::floor(p.z() / radius)));
-    };
-    auto keyOf = [](const Eigen::Vector3i& c) {
+namespace {
+
+// Uniform grid of cubic cells: integer cell of a point and a 64-bit key of a cell.
+struct CellGrid {
+    double size;
+    Eigen::Vector3i cellOf(const Vec3& p) const {
+        return Eigen::Vector3i(int(std::floor(p.x() / size)), int(std::floor(p.y() / size)), int(std::floor(p.z() / size)));
+    }
+    static std::int64_t keyOf(const Eigen::Vector3i& c) {
         return (std::int64_t(c.x() & 0x1fffff) << 42) | (std::int64_t(c.y() & 0x1fffff) << 21) |
                std::int64_t(c.z() & 0x1fffff);
-    };
-    // Points sorted by cell (stable: index order inside a cell), each cell a range.
-    std::vector<std::pair<std::int64_t, int>> byCell(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) byCell[i] = {keyOf(cellOf(points[i].position)), int(i)};
-    std::sort(byCell.begin(), byCell.end());
-    std::unordered_map<std::int64_t, std::pair<int, int>> grid;
-    grid.reserve(2 * points.size());
-    for (int i = 0; i < int(byCell.size());) {
-        int j = i;
-        while (j < int(byCell.size()) && byCell[j].first == byCell[i].first) ++j;
-        grid[byCell[i].first] = {i, j};
-        i = j;
     }
+};
 
-    // Boundary edges repel like a mirror image of the point (a wall at the boundary), so
-    // free points keep clear of it instead of piling up on it. Each edge is listed in
-    // every cell its bounding box touches.
+// Boundary edges listed in every grid cell their bounding box touches.
+std::unordered_map<std::int64_t, std::vector<int>> boundaryEdgeGrid(const SurfaceGeometry& g, const CellGrid& grid) {
     std::unordered_map<std::int64_t, std::vector<int>> walls;
     for (std::size_t e = 0; e < g.edges.edges.size(); ++e) {
         if (!g.edges.isBoundary(int(e))) continue;
         const Vec3& a = g.mesh->points[g.edges.edges[e].a];
         const Vec3& b = g.mesh->points[g.edges.edges[e].b];
-        const Eigen::Vector3i lo = cellOf(a.cwiseMin(b)), hi = cellOf(a.cwiseMax(b));
+        const Eigen::Vector3i lo = grid.cellOf(a.cwiseMin(b)), hi = grid.cellOf(a.cwiseMax(b));
         for (int x = lo.x(); x <= hi.x(); ++x)
             for (int y = lo.y(); y <= hi.y(); ++y)
-                for (int z = lo.z(); z <= hi.z(); ++z) walls[keyOf(Eigen::Vector3i(x, y, z))].push_back(int(e));
+                for (int z = lo.z(); z <= hi.z(); ++z) walls[CellGrid::keyOf(Eigen::Vector3i(x, y, z))].push_back(int(e));
     }
+    return walls;
+}
 
-    const double r2 = radius * radius;
-    std::vector<Vec3> moves(points.size(), Vec3::Zero());
+// For every movable point, the points closer than `reach` (compressed rows, index order).
+void neighbourLists(const std::vector<SurfacePoint>& points, const std::vector<char>& movable, double reach,
+                    std::vector<int>& rowStart, std::vector<int>& neighbours) {
+    const CellGrid grid{reach};
+    std::vector<std::pair<std::int64_t, int>> byCell(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) byCell[i] = {CellGrid::keyOf(grid.cellOf(points[i].position)), int(i)};
+    std::sort(byCell.begin(), byCell.end());
+    std::unordered_map<std::int64_t, std::pair<int, int>> cells;
+    cells.reserve(2 * points.size());
+    for (int i = 0; i < int(byCell.size());) {
+        int j = i;
+        while (j < int(byCell.size()) && byCell[j].first == byCell[i].first) ++j;
+        cells[byCell[i].first] = {i, j};
+        i = j;
+    }
+    const double reach2 = reach * reach;
+    rowStart.assign(points.size() + 1, 0);
+    neighbours.clear();
+    std::vector<int> row;
     for (std::size_t i = 0; i < points.size(); ++i) {
+        rowStart[i] = int(neighbours.size());
         if (!movable[i]) continue;
-        const SurfacePoint& p = points[i];
-        const Eigen::Vector3i c = cellOf(p.position);
-        Vec3 force = Vec3::Zero();
+        const Eigen::Vector3i c = grid.cellOf(points[i].position);
+        row.clear();
         for (int dx = -1; dx <= 1; ++dx)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = grid.find(keyOf(c + Eigen::Vector3i(dx, dy, dz)));
-                    if (it == grid.end()) continue;
+                    auto it = cells.find(CellGrid::keyOf(c + Eigen::Vector3i(dx, dy, dz)));
+                    if (it == cells.end()) continue;
                     for (int slot = it->second.first; slot < it->second.second; ++slot) {
                         const int j = byCell[slot].second;
-                        if (j == int(i) || (points[j].position - p.position).squaredNorm() >= r2) continue;
-                        const Vec3 away = p.position - unfoldIntoPlane(g, p.triangle, points[j]);
-                        const double d = away.norm();
-                        if (d >= radius || d <= 0) continue;
-                        force += (radius - d) * away / d;
+                        if (j != int(i) && (points[j].position - points[i].position).squaredNorm() < reach2)
+                            row.push_back(j);
                     }
                 }
-        force += wallForce(g, walls, keyOf, c, p, radius);
-        moves[i] = damping * force;
+        std::sort(row.begin(), row.end());
+        neighbours.insert(neighbours.end(), row.begin(), row.end());
     }
-    for (std::size_t i = 0; i < points.size(); ++i)
-        if (movable[i]) points[i] = walkOnSurface(g, points[i], moves[i]);
+    rowStart[points.size()] = int(neighbours.size());
+}
+
+}  // namespace
+
+void repel(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const std::vector<char>& movable, double radius,
+           double damping, int steps) {
+    if (steps <= 0) return;
+    // Boundary edges repel like a mirror image of the point (a wall at the boundary), so
+    // free points keep clear of it instead of piling up on it.
+    const CellGrid wallGrid{radius};
+    const auto walls = boundaryEdgeGrid(g, wallGrid);
+    // Verlet lists: neighbours within radius + skin, rebuilt once some point may have
+    // moved skin/2 since; until then every pair closer than radius is in the lists.
+    const double skin = 0.4 * radius;
+    std::vector<int> rowStart, neighbours;
+    std::vector<Vec3> anchor;
+    auto rebuild = [&] {
+        neighbourLists(points, movable, radius + skin, rowStart, neighbours);
+        anchor.resize(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) anchor[i] = points[i].position;
+    };
+    rebuild();
+    const double r2 = radius * radius;
+    std::vector<Vec3> moves(points.size(), Vec3::Zero());
+    for (int step = 0; step < steps; ++step) {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (!movable[i]) continue;
+            const SurfacePoint& p = points[i];
+            Vec3 force = Vec3::Zero();
+            for (int slot = rowStart[i]; slot < rowStart[i + 1]; ++slot) {
+                const SurfacePoint& q = points[neighbours[slot]];
+                if ((q.position - p.position).squaredNorm() >= r2) continue;
+                const Vec3 away = p.position - unfoldIntoPlane(g, p.triangle, q);
+                const double d = away.norm();
+                if (d >= radius || d <= 0) continue;
+                force += (radius - d) * away / d;
+            }
+            if (!walls.empty()) force += wallForce(g, walls, CellGrid::keyOf, wallGrid.cellOf(p.position), p, radius);
+            moves[i] = damping * force;
+        }
+        double moved2 = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            if (!movable[i]) continue;
+            points[i] = walkOnSurface(g, points[i], moves[i]);
+            moved2 = std::max(moved2, (points[i].position - anchor[i]).squaredNorm());
+        }
+        if (step + 1 < steps && 4.0 * moved2 >= skin * skin) rebuild();
+    }
+}
+
+void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const std::vector<char>& movable,
+                   double radius, double damping) {
+    repel(g, points, movable, radius, damping, 1);
 }
 
 }  // namespace crevasse::retile

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -116,8 +117,9 @@ using namespace retile;
 
 // New vertices carry the input's point data (interpolated on their triangle) and
 // triangle data (from the input triangle nearest to each new triangle's centre).
-void transferFields(const SurfaceGeometry& g, const SurfaceDistance& distance, const std::vector<SurfacePoint>& sources,
-                    const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex, TriangleMesh& out) {
+void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
+                    const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex,
+                    const std::vector<int>& sourceTriangle, TriangleMesh& out) {
     const TriangleMesh& in = *g.mesh;
     if (!in.pointData.empty()) {
         // Source of each output vertex: an old vertex kept, or an inserted point.
@@ -148,8 +150,18 @@ void transferFields(const SurfaceGeometry& g, const SurfaceDistance& distance, c
         }
     }
     if (!in.triangleData.empty()) {
+        // The input triangle nearest to each new triangle's centre, searched from its first corner.
+        std::vector<int> outSource(out.points.size(), -1);
+        for (std::size_t m = 0; m < newIndex.size(); ++m)
+            if (newIndex[m] >= 0) outSource[newIndex[m]] = sourceTriangle[m];
+        LocalSurfaceSearch search(g);
         std::vector<int> nearest(out.triangles.size());
-        for (std::size_t t = 0; t < out.triangles.size(); ++t) distance.closestPoint(triangleCentre(out, int(t)), &nearest[t]);
+        for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+            const Vec3 centre = triangleCentre(out, int(t));
+            const int corner = out.triangles[t][0];
+            const double reach = (centre - out.points[corner]).norm() * (1 + 1e-9) + 1e-12 * g.diagonal;
+            nearest[t] = search.nearest(outSource[corner], centre, reach, nullptr);
+        }
         for (const auto& [name, field] : in.triangleData) {
             const int nc = field.components();
             Field f = makeField(field.kind, out.triangles.size());
@@ -173,6 +185,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     EdgeTable edges;
     std::vector<std::vector<int>> stars;
     validate(input, edges, stars);
+    lap("validation");
     const int nTriangles = int(input.triangles.size());
     const int n = options.vertices;
     if (n < 4) throw RetileError("-vertices " + std::to_string(n) + ": at least 4 vertices are needed");
@@ -185,8 +198,10 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     if (options.repulsionSteps < 0) throw RetileError("-repulsionSteps must not be negative");
 
     const SurfaceGeometry g = analyseSurface(input, &edges);
-    const SurfaceDistance distance(input);
-    lap("validation and analysis");
+    lap("analysis");
+    // The AABB tree is only needed to snap fixed points onto the surface.
+    std::unique_ptr<SurfaceDistance> distance;
+    if (!options.fixedPoints.empty()) distance = std::make_unique<SurfaceDistance>(input);
     const double spacing = std::sqrt(2.0 * g.totalArea / (std::sqrt(3.0) * n));   // hexagonal packing of N points
     const double radius = 2.0 * std::sqrt(g.totalArea / n);                        // Turk's repulsion radius
 
@@ -203,7 +218,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         const Vec3& p = options.fixedPoints[i];
         if (!p.allFinite()) throw RetileError("fixed point " + std::to_string(i) + " has a non-finite coordinate");
         int t = -1;
-        const Vec3 q = distance.closestPoint(p, &t);
+        const Vec3 q = distance->closestPoint(p, &t);
         const double d = (q - p).norm();
         if (d > options.fixedPointTolerance * g.diagonal) {
             std::ostringstream os;
@@ -242,7 +257,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     result.boundaryCorners = int(boundary.corners.size());
     lap("candidates");
 
-    for (int step = 0; step < options.repulsionSteps; ++step) repulsionStep(g, points, movable, radius, options.damping);
+    repel(g, points, movable, radius, options.damping, options.repulsionSteps);
     for (std::size_t i = 0; i < points.size(); ++i)   // free candidates end strictly inside their triangle
         if (movable[i]) where[i] = {PointLocation::inTriangle, points[i].triangle, 0};
     lap("repulsion");
@@ -269,12 +284,19 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     result.remainingOldVertices = int(pending.size());
     lap("old vertex removal");
 
-    if (options.improveQuality) result.flips = flipForQuality(mesh, distance, options.flipTolerance * g.diagonal);
+    // An input triangle under every mesh point: old vertices' first triangle, points' own.
+    std::vector<int> sourceTriangle(mesh.points.size(), -1);
+    for (std::size_t v = 0; v < input.points.size(); ++v)
+        if (!stars[v].empty()) sourceTriangle[v] = stars[v][0];
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (inserted.vertexOfPoint[i] >= int(input.points.size())) sourceTriangle[inserted.vertexOfPoint[i]] = points[i].triangle;
+    if (options.improveQuality)
+        result.flips = flipForQuality(mesh, g, sourceTriangle, options.flipTolerance * g.diagonal);
     lap("edge flips");
 
     std::vector<int> newIndex;
     result.mesh = mesh.compact(&newIndex);
-    transferFields(g, distance, points, inserted.vertexOfPoint, newIndex, result.mesh);
+    transferFields(g, points, inserted.vertexOfPoint, newIndex, sourceTriangle, result.mesh);
     lap("output");
     return result;
 }

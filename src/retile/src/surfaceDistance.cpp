@@ -35,6 +35,7 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& surface) : impl_(std::make_
                                       toCgal(surface.points[t[2]]));
     impl_->tree.insert(impl_->triangles.cbegin(), impl_->triangles.cend());
     impl_->tree.build();
+
     impl_->tree.accelerate_distance_queries();
 }
 

@@ -57,6 +57,25 @@ Vec3 clampInside(const SurfaceGeometry& g, int t, const Vec3& x, double margin);
 // Uniform double in [0, 1) from 53 random bits: the same on every standard library.
 inline double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
 
+// Closest point to x on triangle t.
+Vec3 closestPointOnTriangle(const SurfaceGeometry& g, int t, const Vec3& x);
+
+// Nearest input triangle to x among those connected to `start` within `radius` of x
+// (breadth-first over triangle neighbours). With x at most `radius` from `start`'s
+// triangle this finds the nearest point of that connected patch: an upper bound of
+// the distance to the whole surface, exact where the surface is locally a sheet.
+class LocalSurfaceSearch {
+public:
+    explicit LocalSurfaceSearch(const SurfaceGeometry& g) : g_(g), stamp_(g.areas.size(), 0) {}
+    int nearest(int start, const Vec3& x, double radius, double* distance);
+
+private:
+    const SurfaceGeometry& g_;
+    std::vector<int> stamp_;
+    int current_ = 0;
+    std::vector<int> queue_;
+};
+
 // ---------------------------------------------------------------- step 1: candidates
 
 // Splits `count` candidates among the components by area (largest remainder),
@@ -87,7 +106,8 @@ BoundaryPlacement placeBoundaryPoints(const SurfaceGeometry& g, double spacing, 
 
 // Turk's unfolding: the position of q seen from the plane of triangle t. Points on t
 // are unchanged; others are rotated about an edge of t (the shared edge if q's
-// triangle is a neighbour, else the edge nearest to q) into t's plane, outside t.
+// triangle is a neighbour, else the edge whose line q lies farthest beyond, so q is on
+// its outer side) into t's plane, outside t. On a flat surface this is the identity.
 Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q);
 
 // Moves p by `move` (in the plane of p's triangle) across the surface: when the move
@@ -101,6 +121,11 @@ SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, cons
 // f = (r - d)(p - q)/d for unfolded neighbours closer than r, summed, times damping.
 void repulsionStep(const SurfaceGeometry& g, std::vector<SurfacePoint>& points,
                    const std::vector<char>& movable, double radius, double damping);
+// `steps` repulsion steps (the same as calling repulsionStep that often, with
+// neighbour lists kept between steps while no point has moved far enough to matter).
+// Boundary edges push free points away like a mirror image across the edge would.
+void repel(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const std::vector<char>& movable,
+           double radius, double damping, int steps);
 
 // ---------------------------------------------------------------- step 3: insertion
 
@@ -172,7 +197,9 @@ bool removeVertex(EditableMesh& mesh, int v);
 // Flips interior edges while that raises the smaller minimum angle of the two
 // triangles, the new edge's midpoint stays within `tolerance` of the surface, and the
 // new triangles' normals stay within ~25 degrees of the old ones. Points never move.
-int flipForQuality(EditableMesh& mesh, const SurfaceDistance& surface, double tolerance, int maxPasses = 30);
+// sourceTriangle: an input triangle each mesh point lies on (for the local distance search).
+int flipForQuality(EditableMesh& mesh, const SurfaceGeometry& g, const std::vector<int>& sourceTriangle,
+                   double tolerance, int maxPasses = 30);
 
 }  // namespace retile
 }  // namespace crevasse
