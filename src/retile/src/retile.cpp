@@ -234,6 +234,10 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
 
     std::mt19937_64 rng(options.seed);
     std::vector<SurfacePoint> points = sampleAreaWeighted(g, shareByArea(g, freeCount, 4), rng);
+    // In triangle order (marching cubes numbers triangles in space order): neighbours
+    // then sit close in memory, which makes repulsion markedly faster.
+    std::stable_sort(points.begin(), points.end(),
+                     [](const SurfacePoint& a, const SurfacePoint& b) { return a.triangle < b.triangle; });
     result.freeCandidates = int(points.size());
     std::vector<char> movable(points.size(), 1);
     std::vector<PointLocation> where(points.size());
