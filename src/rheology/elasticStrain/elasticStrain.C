@@ -114,6 +114,95 @@ const Foam::volScalarField& Foam::elasticStrain::alpha() const
 }
 
 
+Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
+{
+    const volScalarField& a = alpha();
+
+    tmp<surfaceScalarField> tam
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "alphaMinf",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    surfaceScalarField& am = tam.ref();
+
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    scalarField& ami = am.primitiveFieldRef();
+    forAll(ami, facei)
+    {
+        ami[facei] = min(max(min(a[own[facei]], a[nei[facei]]), 0), 1);
+    }
+
+    surfaceScalarField::Boundary& amb = am.boundaryFieldRef();
+    forAll(amb, patchi)
+    {
+        const fvPatchScalarField& ap = a.boundaryField()[patchi];
+        if (ap.size() == 0)
+        {
+            continue;
+        }
+        const scalarField aIn(ap.patchInternalField());
+        const scalarField aOut
+        (
+            ap.coupled() ? ap.patchNeighbourField()() : scalarField(ap)
+        );
+        amb[patchi] = min(max(min(aIn, aOut), scalar(0)), scalar(1));
+    }
+
+    return tam;
+}
+
+
+Foam::tmp<Foam::volTensorField> Foam::elasticStrain::denseGradU
+(
+    const volVectorField& U
+) const
+{
+    const volScalarField& a = alpha();
+
+    // Face velocity weighted by the dense phase: at a face between the
+    // dense phase and air it is the dense side's, so the free surface is
+    // traction-free and the air's velocity does not strain the material
+    const surfaceScalarField af(fvc::interpolate(a));
+    surfaceVectorField Uf(fvc::interpolate(a*U)/max(af, SMALL));
+    const surfaceVectorField Ulin(fvc::interpolate(U));
+
+    vectorField& Ufi = Uf.primitiveFieldRef();
+    forAll(Ufi, facei)
+    {
+        if (af[facei] < alphaMin)
+        {
+            Ufi[facei] = Ulin[facei];
+        }
+    }
+    surfaceVectorField::Boundary& Ufb = Uf.boundaryFieldRef();
+    forAll(Ufb, patchi)
+    {
+        forAll(Ufb[patchi], facei)
+        {
+            if (af.boundaryField()[patchi][facei] < alphaMin)
+            {
+                Ufb[patchi][facei] = Ulin.boundaryField()[patchi][facei];
+            }
+        }
+    }
+
+    return fvc::surfaceIntegrate(mesh_.Sf()*Uf);
+}
+
+
 void Foam::elasticStrain::rotate(const volTensorField& gradU)
 {
     // The old-time strain, stored for this time step now if not yet: the
@@ -165,7 +254,7 @@ Foam::elasticStrain::elasticStrain
     yieldStrain_(0),
     flowRate_(0),
     objective_(true),
-    bothSidesDiffusion_(false),
+    bothSidesDiffusion_(true),
     EPtr_(),
     sigmaPtr_()
 {
@@ -187,7 +276,7 @@ void Foam::elasticStrain::read(const dictionary& dict)
         rheologyParameters::read(dict, "flowRate", sign::nonNegative, active_);
     objective_ = dict.getOrDefault<Switch>("objective", true);
     bothSidesDiffusion_ =
-        dict.getOrDefault<Switch>("bothSidesDiffusion", false);
+        dict.getOrDefault<Switch>("bothSidesDiffusion", true);
 
     if (active_)
     {
@@ -227,23 +316,36 @@ Foam::elasticStrain::divStress(volVectorField& U) const
     tmp<fvVectorMatrix> tEqn(new fvVectorMatrix(U, dimForce));
     fvVectorMatrix& eqn = tEqn.ref();
 
-    // Eq 3.6: the force density div(sigma_e) [N/m^3] of this step's strain
-    eqn += fvc::div(stress());
+    // The dense phase on both sides of a face: no elastic traction acts
+    // across a face to air, so the free surface is traction-free and the
+    // air feels no elastic force
+    const surfaceScalarField af(faceAlpha());
+    const dimensionedScalar kEm("kEm", dimPressure, modulus_);
+
+    // Eq 3.6: the force density div(sigma_e) [N/m^3] of the stored strain,
+    // sigma_e = k_em E on the faces
+    eqn += fvc::surfaceIntegrate
+    (
+        mesh_.Sf() & (af*kEm*fvc::interpolate(E()))
+    );
 
     if (bothSidesDiffusion_)
     {
-        // An implicit Laplacian minus the same explicit one: zero at
-        // convergence, damps the odd-even modes of the explicit coupling.
-        // Its coefficient is the stress that this step's strain rate
-        // would add, k_em dt/2 (the shear part of k_em dt D)
+        // Both-sides diffusion: the compact implicit Laplacian of U minus
+        // the wide explicit one, div(interpolate(grad U)), with the
+        // coefficient of the shear stress that one step's strain rate adds,
+        // k_em dt/2. The two agree on smooth fields (to O(dx^2)); the
+        // difference damps the odd-even modes of the collocated coupling.
         const surfaceScalarField kappa
         (
             "kappaE",
-            fvc::interpolate(alpha())
-           *dimensionedScalar("kEmHalf", dimPressure, 0.5*modulus_)
-           *mesh_.time().deltaT()
+            af*0.5*kEm*mesh_.time().deltaT()
         );
-        eqn += fvm::laplacian(kappa, U) - fvc::laplacian(kappa, U);
+        eqn += fvm::laplacian(kappa, U);
+        eqn -= fvc::surfaceIntegrate
+        (
+            kappa*(mesh_.Sf() & fvc::interpolate(fvc::grad(U)))
+        );
     }
 
     return tEqn;
@@ -263,7 +365,7 @@ void Foam::elasticStrain::correct()
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
 
-    const volTensorField gradU(fvc::grad(U));
+    const volTensorField gradU(denseGradU(U));
 
     // 1. Co-rotation of the stored strain over the step
     if (objective_)

@@ -51,7 +51,7 @@ Description
         yieldStrain 0.05;   // k_yp [-]     (>= 0)
         flowRate    20;     // k_yr [1/s]   (>= 0)
         objective   true;   // co-rotational (objective) update, default true
-        bothSidesDiffusion false; // stabilisation of the momentum coupling
+        bothSidesDiffusion true;  // stabilisation of the momentum coupling
     }
     \endverbatim
 
@@ -110,6 +110,12 @@ class elasticStrain
         void makeFields();
 
         const volScalarField& alpha() const;
+
+        //- The smaller dense-phase fraction of the two cells of each face
+        tmp<surfaceScalarField> faceAlpha() const;
+
+        //- Gradient of U from face velocities weighted by the dense phase
+        tmp<volTensorField> denseGradU(const volVectorField& U) const;
 
         //- Turn E.oldTime() with the material over the step
         void rotate(const volTensorField& gradU);
