@@ -1,10 +1,12 @@
 // Timing of the crack generator on jittered planar grids: crackBench N ITER SPLITS RELAX [TYPE [TAU [ALPHA [DUMP]]]].
-// Prints one line: triangles, points, seconds for set-up and for the iterations, splits, cracks.
+// Prints one line: triangles, points, wall seconds for set-up and iterations, CPU seconds of both,
+// splits, cracks, crack length, crack ends, failed splits.
 #include "crevasse/cracks/crackSurface.hpp"
 #include "crevasse/cracks/testMeshes.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -34,11 +36,13 @@ int main(int argc, char** argv) {
     p.seed = 1;
 
     const TriangleMesh mesh = jitteredGrid(cells, 1.0, 0.3, 7);
+    const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
     CrackSurface cs(mesh, p);
     const auto t1 = std::chrono::steady_clock::now();
     cs.run();
     const auto t2 = std::chrono::steady_clock::now();
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double setup = std::chrono::duration<double>(t1 - t0).count();
     const double iterate = std::chrono::duration<double>(t2 - t1).count();
     double length = 0.0;
@@ -48,8 +52,9 @@ int main(int argc, char** argv) {
     std::vector<int> degree(set.points.size(), 0);
     for (const auto& e : set.edges) ++degree[e.a], ++degree[e.b];
     const long ends = std::count(degree.begin(), degree.end(), 1);
-    std::printf("%zu %zu %.3f %.3f %d %d %.3f %ld %d\n", mesh.triangles.size(), mesh.points.size(), setup, iterate,
-                cs.statistics().splits, cs.crackCount(), 0.5 * length, ends, cs.statistics().failedSplits);
+    // triangles points setup_s iterations_s cpu_s splits cracks crack_length crack_ends failed_splits
+    std::printf("%zu %zu %.3f %.3f %.3f %d %d %.3f %ld %d\n", mesh.triangles.size(), mesh.points.size(), setup, iterate,
+                cpu, cs.statistics().splits, cs.crackCount(), 0.5 * length, ends, cs.statistics().failedSplits);
     if (argc > 8) {  // optional segment dump for bench/cracks/picture.py: "x1 y1 x2 y2 kind"
         std::FILE* f = std::fopen(argv[8], "w");
         for (const auto& t : cs.triangles())

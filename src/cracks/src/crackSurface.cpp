@@ -75,6 +75,7 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     // kappa_avg from the input triangles (3.16), then every operator is clamped to it.
     frames_.resize(nT);
     ops_.resize(nT);
+    relaxElements_.resize(nT);
     double kappaSum = 0.0;
     for (int t = 0; t < nT; ++t) {
         const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
@@ -196,6 +197,13 @@ void CrackSurface::updateElement(int t) {
     const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
     frames_[t] = makeFrame(p);
     ops_[t] = makeOperator(p, frames_[t], kappaMax_);
+    RelaxElement& e = relaxElements_[t];
+    for (int i = 0; i < 3; ++i)
+        for (int l = 0; l < 2; ++l) {
+            e.g[i][l] = ops_[t].gradients(i, l);
+            e.ag[i][l] = -ops_[t].area * ops_[t].gradients(i, l);
+            e.D[i][l] = ops_[t].toWorld(i, l);
+        }
 }
 
 Mat2 CrackSurface::stress(int t) const { return unpack(sigma_[t]); }
@@ -251,43 +259,39 @@ inline Mat3 symmetric(const double* m) {
     return r;
 }
 
-// Per-node sums of eq 2.29, stored compactly (18 doubles).
-struct NodeSums {
-    double tensileSum[3] = {0, 0, 0}, compressiveSum[3] = {0, 0, 0};
-    double tensileOuter[6] = {0, 0, 0, 0, 0, 0}, compressiveOuter[6] = {0, 0, 0, 0, 0, 0};
-
-    Mat3 tensor() const {
-        double ms[6] = {0, 0, 0, 0, 0, 0}, mc[6] = {0, 0, 0, 0, 0, 0};
-        addOuterOverNorm(ms, Vec3(tensileSum[0], tensileSum[1], tensileSum[2]));
-        addOuterOverNorm(mc, Vec3(compressiveSum[0], compressiveSum[1], compressiveSum[2]));
-        return 0.5 * (symmetric(tensileOuter) - symmetric(ms) + symmetric(mc) - symmetric(compressiveOuter));
-    }
-};
+// Per-node sums of eq 2.29 in 18 doubles: sum f+ (3), sum f- (3), sum m(f+) (6), sum m(f-) (6).
+inline Mat3 separationFromSums(const double* s) {
+    double ms[6] = {0, 0, 0, 0, 0, 0}, mc[6] = {0, 0, 0, 0, 0, 0};
+    addOuterOverNorm(ms, Vec3(s[0], s[1], s[2]));
+    addOuterOverNorm(mc, Vec3(s[3], s[4], s[5]));
+    return 0.5 * (symmetric(s + 6) - symmetric(ms) + symmetric(mc) - symmetric(s + 12));
+}
 
 }  // namespace
 
 void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
     const int nP = int(points_.size());
-    std::vector<NodeSums> sums(nP);
+    std::vector<double>& sums = sumsScratch_;
+    sums.assign(18 * std::size_t(nP), 0.0);
     for (int t = 0; t < int(tris_.size()); ++t) {
         const StressParts parts = splitStress(stress(t));
         const bool hasTension = parts.tensile.squaredNorm() > 0.0, hasCompression = parts.compressive.squaredNorm() > 0.0;
         for (int c = 0; c < 3; ++c) {
-            NodeSums& s = sums[tris_[t][c]];
+            double* s = sums.data() + 18 * std::size_t(tris_[t][c]);
             if (hasTension) {
                 const Vec3 f = cornerForce(ops_[t], parts.tensile, c);
-                for (int k = 0; k < 3; ++k) s.tensileSum[k] += f(k);
-                addOuterOverNorm(s.tensileOuter, f);
+                for (int k = 0; k < 3; ++k) s[k] += f(k);
+                addOuterOverNorm(s + 6, f);
             }
             if (hasCompression) {
                 const Vec3 f = cornerForce(ops_[t], parts.compressive, c);
-                for (int k = 0; k < 3; ++k) s.compressiveSum[k] += f(k);
-                addOuterOverNorm(s.compressiveOuter, f);
+                for (int k = 0; k < 3; ++k) s[3 + k] += f(k);
+                addOuterOverNorm(s + 12, f);
             }
         }
     }
     zeta.resize(nP);
-    for (int v = 0; v < nP; ++v) zeta[v] = sums[v].tensor();
+    for (int v = 0; v < nP; ++v) zeta[v] = separationFromSums(sums.data() + 18 * std::size_t(v));
     for (const auto& [v, tip] : tips_) zeta[v] += tip.boost;
 }
 
@@ -313,7 +317,7 @@ void CrackSurface::iterate() {
     // The queue holds exact values of v+ and, for nodes not evaluated yet, upper bounds
     // (Gershgorin): a bound at the top is replaced by the exact value, so the node split is
     // always the one with the largest v+ while most nodes never need an eigen-solve.
-    std::vector<Mat3> zeta;
+    std::vector<Mat3>& zeta = zetaScratch_;
     computeAllSeparation(zeta);
     std::priority_queue<QueueEntry> queue;
     std::vector<char> exact(points_.size(), 0);
@@ -373,47 +377,49 @@ void CrackSurface::iterate() {
     ++stats_.iterations;
 }
 
+namespace {
+
+// Forces of one element with stress (sxx, sxy, syy) on its corners (3.8), added to force.
+template <class Element>
+inline void addElementForces(const Element& e, const int* tri, double sxx, double sxy, double syy,
+                             double* __restrict force) {
+    for (int c = 0; c < 3; ++c) {
+        const double a0 = sxx * e.ag[c][0] + sxy * e.ag[c][1];
+        const double a1 = sxy * e.ag[c][0] + syy * e.ag[c][1];
+        double* f = force + 3 * std::size_t(tri[c]);
+        f[0] += e.D[0][0] * a0 + e.D[0][1] * a1;
+        f[1] += e.D[1][0] * a0 + e.D[1][1] * a1;
+        f[2] += e.D[2][0] * a0 + e.D[2][1] * a1;
+    }
+}
+
+}  // namespace
+
 void CrackSurface::relax(int steps) {
     if (steps <= 0 || params_.relaxationRate == 0.0) return;
-    const int nP = int(points_.size()), nT = int(tris_.size());
+    const std::size_t nP = points_.size(), nT = tris_.size();
     const double dt = params_.relaxationRate;
-    // Flat copies of what the loop reads: g (grad b_i, 6), D (toWorld, 6), area.
-    struct Element {
-        double g[3][2];   // grad b_i
-        double ag[3][2];  // -A grad b_i
-        double D[3][2];
-    };
-    std::vector<Element> el(nT);
-    for (int t = 0; t < nT; ++t) {
-        for (int i = 0; i < 3; ++i)
-            for (int l = 0; l < 2; ++l) {
-                el[t].g[i][l] = ops_[t].gradients(i, l);
-                el[t].ag[i][l] = -ops_[t].area * ops_[t].gradients(i, l);
-                el[t].D[i][l] = ops_[t].toWorld(i, l);
-            }
-    }
-    // Adds the forces of element e with stress (sxx, sxy, syy) on its corners (3.8).
-    auto addForces = [](const Element& e, const Triangle& tri, double sxx, double sxy, double syy, double* force) {
-        for (int c = 0; c < 3; ++c) {
-            const double a0 = sxx * e.ag[c][0] + sxy * e.ag[c][1];
-            const double a1 = sxy * e.ag[c][0] + syy * e.ag[c][1];
-            double* f = force + 3 * std::size_t(tri[c]);
-            for (int r = 0; r < 3; ++r) f[r] += e.D[r][0] * a0 + e.D[r][1] * a1;
-        }
-    };
-    std::vector<double> force(3 * std::size_t(nP), 0.0), next(3 * std::size_t(nP), 0.0);
-    for (int t = 0; t < nT; ++t) addForces(el[t], tris_[t], sigma_[t](0), sigma_[t](1), sigma_[t](2), force.data());
+    const RelaxElement* __restrict el = relaxElements_.data();
+    const int* __restrict tris = tris_[0].data();
+    double* __restrict sigma = sigma_[0].data();  // xx xy yy per element, contiguous
+    static_assert(sizeof(Triangle) == 3 * sizeof(int) && sizeof(Vec3) == 3 * sizeof(double), "packed layout");
+    forceScratch_.assign(3 * nP, 0.0);
+    nextForceScratch_.resize(3 * nP);
+    double* force = forceScratch_.data();
+    double* next = nextForceScratch_.data();
+    for (std::size_t t = 0; t < nT; ++t)
+        addElementForces(el[t], tris + 3 * t, sigma[3 * t], sigma[3 * t + 1], sigma[3 * t + 2], force);
     for (int step = 0; step < steps; ++step) {
         const bool last = step + 1 == steps;
-        if (!last) std::fill(next.begin(), next.end(), 0.0);
-        for (int t = 0; t < nT; ++t) {
-            const Element& e = el[t];
-            const Triangle& tri = tris_[t];
+        if (!last) std::fill(next, next + 3 * nP, 0.0);
+        for (std::size_t t = 0; t < nT; ++t) {
+            const RelaxElement& e = el[t];
+            const int* tri = tris + 3 * t;
             // Green-strain change for the virtual displacements d_i = dt F_i (3.14, 3.15):
             // d eps = sym( sum_i grad b_i (D^T d_i)^T ).
             double exx = 0, exy = 0, eyx = 0, eyy = 0;
             for (int c = 0; c < 3; ++c) {
-                const double* f = force.data() + 3 * std::size_t(tri[c]);
+                const double* f = force + 3 * std::size_t(tri[c]);
                 const double d0 = dt * (e.D[0][0] * f[0] + e.D[1][0] * f[1] + e.D[2][0] * f[2]);
                 const double d1 = dt * (e.D[0][1] * f[0] + e.D[1][1] * f[1] + e.D[2][1] * f[2]);
                 exx += e.g[c][0] * d0;
@@ -421,13 +427,13 @@ void CrackSurface::relax(int steps) {
                 eyx += e.g[c][1] * d0;
                 eyy += e.g[c][1] * d1;
             }
-            Vec3& s = sigma_[t];
-            s(0) += exx;
-            s(1) += 0.5 * (exy + eyx);
-            s(2) += eyy;
-            if (!last) addForces(e, tri, s(0), s(1), s(2), next.data());
+            double* s = sigma + 3 * t;
+            s[0] += exx;
+            s[1] += 0.5 * (exy + eyx);
+            s[2] += eyy;
+            if (!last) addElementForces(e, tri, s[0], s[1], s[2], next);
         }
-        if (!last) force.swap(next);
+        if (!last) std::swap(force, next);
     }
 }
 
@@ -589,6 +595,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
         parent_.push_back(parent_[t]);
         frames_.emplace_back();
         ops_.emplace_back();
+        relaxElements_.emplace_back();
         sigma_.emplace_back();
         for (int child : {t, t2}) {
             updateElement(child);

@@ -5,3 +5,7 @@ add_executable(cracksTests
 )
 target_link_libraries(cracksTests PRIVATE crevasseCracks GTest::gtest_main)
 gtest_discover_tests(cracksTests DISCOVERY_TIMEOUT 60)
+
+# The command: help, byte-identical output for the same seed, crack sets, bad input.
+add_test(NAME crackSurfaceCommand
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crackSurfaceCommand.sh $<TARGET_FILE:crackSurface>)

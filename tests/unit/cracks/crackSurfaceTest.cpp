@@ -4,6 +4,7 @@
 #include "crevasse/cracks/output.hpp"
 #include "crevasse/cracks/testMeshes.hpp"
 #include "crevasse/surface/checks.hpp"
+#include "crevasse/surface/implicit.hpp"
 #include "crevasse/surface/io.hpp"
 #include "crevasse/surface/weld.hpp"
 
@@ -432,4 +433,96 @@ TEST(CrackSets, MalformedFilesNameTheLine) {
               std::string::npos);
     EXPECT_NE(message("crevasseCrackSet 1\npoints 99999999\n").find("larger than the file"), std::string::npos);
     EXPECT_NE(message("crevasseCrackSet 1\npoints 1\n0 0 0\n").find("unexpected end of file"), std::string::npos);
+}
+
+// A closed curved surface (sphere from marching tetrahedra): the network forms on it too;
+// the cut mesh stays manifold and all its boundary edges are crack edges.
+TEST(CrackGrowth, CracksOnAClosedCurvedSurface) {
+    const TriangleMesh sphere =
+        contourImplicit([](const Vec3& p) { return p.norm() - 0.8; }, Vec3::Constant(-1), Vec3::Constant(1),
+                        Eigen::Vector3i(24, 24, 24));
+    ASSERT_TRUE(checkMesh(sphere).isClosed());
+    double meanEdge = 0.0;
+    for (const auto& t : sphere.triangles) meanEdge += (sphere.points[t[1]] - sphere.points[t[0]]).norm();
+    meanEdge /= double(sphere.triangles.size());
+    CrackParameters p;
+    p.toughness = 0.6 * meanEdge;
+    p.iterations = 100;
+    CrackSurface cs(sphere, p);
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs);
+    const MeshReport report = checkMesh(out);
+    EXPECT_TRUE(report.isClean()) << describe(report);
+    const EdgeTable edges = buildEdgeTable(out);
+    int boundary = 0;
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        if (!edges.isBoundary(int(e))) continue;
+        ++boundary;
+        EXPECT_TRUE(cs.isCrackEdge(edges.edges[e].a, edges.edges[e].b));
+    }
+    EXPECT_EQ(boundary, 2 * int(out.lines.size()));
+    EXPECT_GT(out.lines.size(), 300u);
+    // Cut, not moved: every point still lies on the sphere's polyhedral surface, and
+    // every triangle keeps its outward orientation.
+    for (int t = 0; t < int(out.triangles.size()); ++t) EXPECT_GT(triangleNormal(out, t).dot(triangleCentre(out, t)), 0.0);
+    EXPECT_NEAR(surfaceArea(out), surfaceArea(sphere), 1e-9 * surfaceArea(sphere));
+    for (int t = 0; t < cs.triangleCount(); ++t) ASSERT_TRUE(cs.stress(t).allFinite());
+    std::cout << "[ facts    ] sphere: " << sphere.triangles.size() << " -> " << out.triangles.size() << " triangles, "
+              << out.lines.size() << " crack edges, " << report.components << " pieces\n";
+}
+
+// Many settings, including extreme ones (everything failing, no snapping, alpha 1, regular
+// grids): the cut mesh is always a clean manifold whose boundary is the square's boundary
+// plus coincident pairs of crack edges, and nothing becomes NaN.
+TEST(CrackGrowth, ExtremeSettingsKeepTheMeshSound) {
+    struct Setting { double tauOverSpacing, alpha, snap, boundarySnap, jitter; bool randomDiagonals; int type; };
+    const Setting settings[] = {
+        {0.2, 0.95, 15, 25, 0.3, true, 0}, {0.2, 1.0, 0, 0, 0.3, true, 1}, {0.5, 0.0, 30, 40, 0.0, false, 0},
+        {0.9, 1.0, 15, 25, 0.0, true, 1},  {0.4, 0.5, 5, 5, 0.35, true, 2},  {0.7, 0.95, 15, 25, 0.1, false, 2},
+    };
+    int run = 0;
+    for (const Setting& s : settings) {
+        CrackParameters p;
+        const int n = 16;
+        p.toughness = s.tauOverSpacing / n;
+        p.propagation = s.alpha;
+        p.snapAngleDeg = s.snap;
+        p.boundarySnapAngleDeg = s.boundarySnap;
+        p.iterations = 60;
+        p.splitsPerIteration = 8;
+        p.seed = std::uint64_t(run);
+        if (s.type == 1) {
+            p.stress.type = StressSource::Type::directional;
+            p.stress.direction = Vec3(1, 2, 0).normalized();
+        }
+        if (s.type == 2) p.stress.magnitude = 1.0;
+        const TriangleMesh input = jitteredGrid(n, 1.0, s.jitter, 100 + run, s.randomDiagonals);
+        for (int t = 0; t < int(input.triangles.size()); ++t) ASSERT_GT(triangleNormal(input, t).z(), 0.0);
+        CrackSurface cs(input, p);
+        cs.run();
+        const TriangleMesh out = crackOutputMesh(cs, {0.1 / n});
+        const TriangleMesh closed = cs.cutMesh();
+        const MeshReport report = checkMesh(closed);
+        EXPECT_TRUE(report.isClean()) << "setting " << run << ": " << describe(report);
+        const EdgeTable edges = buildEdgeTable(closed);
+        int crackBoundary = 0;
+        for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+            const int a = edges.edges[e].a, b = edges.edges[e].b;
+            if (!edges.isBoundary(int(e))) {
+                EXPECT_FALSE(cs.isCrackEdge(a, b)) << "setting " << run;
+            } else if (cs.isCrackEdge(a, b)) {
+                ++crackBoundary;
+            } else {
+                EXPECT_TRUE(onSquareBoundary(closed.points[a]) && onSquareBoundary(closed.points[b])) << "setting " << run;
+            }
+        }
+        EXPECT_EQ(crackBoundary, 2 * int(out.lines.size())) << "setting " << run;
+        EXPECT_GT(out.lines.size(), 10u) << "setting " << run;
+        for (const Vec3& q : out.points) ASSERT_TRUE(q.allFinite());
+        for (int t = 0; t < cs.triangleCount(); ++t) {
+            ASSERT_TRUE(cs.stress(t).allFinite());
+            EXPECT_GT(triangleNormal(out, t).z(), 0.0) << "setting " << run << " triangle " << t;
+        }
+        ++run;
+    }
 }

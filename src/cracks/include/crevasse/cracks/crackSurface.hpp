@@ -178,6 +178,17 @@ private:
     std::vector<std::vector<double>> pointFieldValues_;
     TriangleMesh inputFields_;  // input triangle fields (copied by parent) and field kinds
     std::vector<std::uint32_t> version_;
+    // Flat per-element copy of what relaxation reads (kept in step with ops_), and scratch
+    // buffers reused between iterations (no allocation churn in the loop).
+    struct RelaxElement {
+        double g[3][2];   // grad b_i
+        double ag[3][2];  // -A grad b_i
+        double D[3][2];   // toWorld
+    };
+    std::vector<RelaxElement> relaxElements_;
+    std::vector<double> forceScratch_, nextForceScratch_;
+    mutable std::vector<Mat3> zetaScratch_;
+    mutable std::vector<double> sumsScratch_;  // 18 per node: sum f+, sum f-, sum m(f+), sum m(f-)
     double kappaMax_ = 0.0;
     std::mt19937_64 rng_;
     CrackStatistics stats_;

@@ -1,0 +1,83 @@
+#!/bin/bash
+# Command-line checks of crackSurface: help, reproducible output, crack sets, bad input.
+# Usage: crackSurfaceCommand.sh /path/to/crackSurface
+set -u
+exe="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# A 30 x 30 jittered planar grid as OFF (deterministic pseudo-random jitter).
+awk 'BEGIN {
+    n = 30; h = 1.0 / n
+    printf "OFF\n%d %d 0\n", (n + 1) * (n + 1), 2 * n * n
+    for (j = 0; j <= n; ++j) for (i = 0; i <= n; ++i) {
+        dx = (i > 0 && i < n) ? 0.3 * h * sin(12.9898 * i + 78.233 * j) : 0
+        dy = (j > 0 && j < n) ? 0.3 * h * cos(39.3468 * i + 11.135 * j) : 0
+        printf "%.10f %.10f 0\n", i * h + dx, j * h + dy
+    }
+    for (j = 0; j < n; ++j) for (i = 0; i < n; ++i) {
+        a = j * (n + 1) + i; b = a + 1; c = a + n + 2; d = a + n + 1
+        printf "3 %d %d %d\n3 %d %d %d\n", a, b, c, a, c, d
+    }
+}' > grid.off
+
+cat > crackDict <<'DICT'
+// isotropic network on the unit square, spacing 1/30
+stress { type isotropic; magnitude 1; }
+toughness 0.03;
+iterations 60;
+DICT
+
+"$exe" -help | grep -q "^Usage: crackSurface IN OUT" || fail "-help prints no usage"
+
+"$exe" grid.off a.vtp -dict crackDict -seed 4 -saveCracks a.cracks > log 2>&1 || fail "run a failed: $(cat log)"
+"$exe" grid.off b.vtp -dict crackDict -seed 4 > log 2>&1 || fail "run b failed: $(cat log)"
+"$exe" grid.off c.vtp -dict crackDict -seed 5 > log 2>&1 || fail "run c failed: $(cat log)"
+cmp -s a.vtp b.vtp || fail "same seed, different bytes"
+cmp -s a.vtp c.vtp && fail "different seeds, same bytes"
+head -1 a.cracks | grep -q "^crevasseCrackSet 1" || fail "crack set header missing"
+
+# Continue from the output and the saved crack set.
+cat > continueDict <<'DICT'
+stress { type field; field crackStress; }
+toughness 0.03;
+iterations 20;
+DICT
+"$exe" a.vtp d.vtp -dict continueDict -cracks a.cracks > log 2>&1 || fail "continue failed: $(cat log)"
+grep -q "Warning" log && fail "continue lost crack edges: $(cat log)"
+
+"$exe" grid.off open.vtp -dict crackDict -openWidth 0.005 > log 2>&1 || fail "opening failed: $(cat log)"
+
+# Bad input: message, exit code 1, no output file.
+expectError() {  # expectError "message part" args...
+    local part="$1"; shift
+    rm -f out.vtp out.vtp.tmp*
+    "$exe" "$@" > log 2>&1
+    local rc=$?
+    [ $rc -eq 1 ] || fail "exit code $rc for: $*"
+    grep -qF -- "$part" log || fail "message '$part' missing for: $* -> $(cat log)"
+    ls out.vtp* > /dev/null 2>&1 && fail "output written for: $*"
+}
+printf 'stress { type field; }\n' > fieldDict
+expectError "Error: grid.off: stress type field: the input has no symmetric-tensor field 'stress'" grid.off out.vtp -dict fieldDict
+printf 'iterations 3;\ntoughness 0;\n' > zeroDict
+expectError "Error: zeroDict: line 2: keyword 'toughness': must be > 0" grid.off out.vtp -dict zeroDict
+printf 'toughness -1;\n' > negDict
+expectError "keyword 'toughness': must be > 0" grid.off out.vtp -dict negDict
+printf 'propagation 1.2;\n' > alphaDict
+expectError "Error: alphaDict: line 1: keyword 'propagation': must lie in [0, 1]" grid.off out.vtp -dict alphaDict
+printf 'propagation -0.5;\n' > alphaDict2
+expectError "keyword 'propagation': must lie in [0, 1]" grid.off out.vtp -dict alphaDict2
+printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n' > fin.off
+expectError "Error: fin.off: broken mesh: edge (0, 1) is shared by 3 triangles (non-manifold)" fin.off out.vtp
+expectError "Error: missing.off" missing.off out.vtp
+expectError "unknown option -bogus" grid.off out.vtp -bogus
+expectError "Error: nodict: cannot open dictionary file" grid.off out.vtp -dict nodict
+printf 'crevasseCrackSet 1\npoints 1\n0 0\n' > bad.cracks
+expectError "Error: bad.cracks: line 3: point 0" grid.off out.vtp -dict crackDict -cracks bad.cracks
+
+if [ $failures -eq 0 ]; then echo "crackSurface command: all checks passed"; fi
+exit $((failures > 0))
