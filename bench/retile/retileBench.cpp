@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 using namespace crevasse;
@@ -50,6 +51,9 @@ double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// CPU time of this process (user + system): less disturbed than wall time on a busy machine.
+double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
+
 TriangleMesh isotropic(const TriangleMesh& input, double edgeLength) {
     SurfaceMesh s = toSurfaceMesh(input);
     CGAL::Polygon_mesh_processing::isotropic_remeshing(
@@ -73,8 +77,10 @@ int main(int argc, char** argv) {
     RetileOptions options;
     options.vertices = target;
     auto start = std::chrono::steady_clock::now();
+    double cpu = cpuSeconds();
     const RetileResult retiled = retileSurface(input, options);
     const double retileTime = seconds(start);
+    const double retileCpu = cpuSeconds() - cpu;
 
     // Isotropic remeshing: calibrate the edge length so the vertex count comes out near the target.
     const double area = surfaceArea(input);
@@ -82,18 +88,24 @@ int main(int argc, char** argv) {
     TriangleMesh remeshed = isotropic(input, edge);
     edge *= std::sqrt(double(remeshed.points.size()) / target);
     start = std::chrono::steady_clock::now();
+    cpu = cpuSeconds();
     remeshed = isotropic(input, edge);
     const double isotropicTime = seconds(start);
+    const double isotropicCpu = cpuSeconds() - cpu;
 
     const auto a = qualityRows(retiled.mesh, &input);
     const auto b = qualityRows(remeshed, &input);
     std::printf("\n%-36s %18s %18s\n", "", "retileSurface", "CGAL isotropic");
-    std::printf("%-36s %18.3f %18.3f\n", "time [s]", retileTime, isotropicTime);
+    std::printf("%-36s %18.3f %18.3f\n", "time, wall [s]", retileTime, isotropicTime);
+    std::printf("%-36s %18.3f %18.3f\n", "time, cpu [s]", retileCpu, isotropicCpu);
     for (std::size_t i = 0; i < a.size(); ++i)
         std::printf("%-36s %18s %18s\n", a[i].first.c_str(), a[i].second.c_str(), b[i].second.c_str());
     std::printf("\nretileSurface: repulsion %d steps, damping %.2f, seed %llu; %d edge flips; %d old vertices left\n",
                 options.repulsionSteps, options.damping, (unsigned long long)options.seed, retiled.flips,
                 retiled.remainingOldVertices);
+    std::printf("retileSurface phases [s]:");
+    for (const auto& [phase, t] : retiled.timings) std::printf(" %s %.3f;", phase.c_str(), t);
+    std::printf("\n");
     std::printf("isotropic_remeshing: 3 iterations, target edge length %.5f (calibrated by one earlier run, not timed)\n",
                 edge);
     return 0;
