@@ -6,17 +6,7 @@
 #include "rheologyParameters.H"
 #include "fvm.H"
 #include "fvc.H"
-
-// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
-
-const Foam::Enum<Foam::rigidPlasticRheology::equivalentStressType>
-Foam::rigidPlasticRheology::equivalentStressTypeNames
-({
-    { equivalentStressType::vonMises, "vonMises" },
-    { equivalentStressType::tresca, "tresca" },
-    { equivalentStressType::rankine, "rankine" },
-});
-
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -71,16 +61,6 @@ Foam::rigidPlasticRheology::modelDict(const word& name) const
 }
 
 
-void Foam::rigidPlasticRheology::rejectUnimplemented(const word& model) const
-{
-    FatalIOErrorInFunction(*this)
-        << "'" << model << " { active true; }' in " << objectPath()
-        << " is not implemented in this version of rigidPlasticInterFoam:"
-        << " set 'active false;'"
-        << exit(FatalIOError);
-}
-
-
 void Foam::rigidPlasticRheology::readControls()
 {
     phaseName_ = get<word>("phase");
@@ -105,40 +85,44 @@ void Foam::rigidPlasticRheology::readControls()
         );
     }
 
+    const dictionary& rigidityDict = modelDict("rigidity");
+    const dictionary& frictionDict = modelDict("friction");
+    const bool needCriterion =
+        rigidityDict.get<Switch>("active") || frictionDict.get<Switch>("active");
+
+    if (criterion_)
     {
-        const dictionary& dict = modelDict("rigidity");
-        rigidityActive_ = dict.get<Switch>("active");
-        const bool req = rigidityActive_;
-        cohesion_ = rheologyParameters::read
+        criterion_->read(rigidityDict, needCriterion);
+        rigidity_->read(rigidityDict);
+        friction_->read(frictionDict);
+    }
+    else
+    {
+        criterion_.reset(new mohrCoulomb(rigidityDict, needCriterion));
+        rigidity_.reset
         (
-            dict, "cohesion", rheologyParameters::sign::nonNegative, req
+            new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
         );
-        frictionCoefficient_ = rheologyParameters::read
+        friction_.reset
         (
-            dict, "frictionCoefficient", rheologyParameters::sign::nonNegative,
-            req
+            new internalFriction(mesh_, *criterion_, alphaName(), frictionDict)
         );
-        equivalentStress_ =
-            req
-          ? equivalentStressTypeNames.get("equivalentStress", dict)
-          : equivalentStressTypeNames.getOrDefault
-            (
-                "equivalentStress",
-                dict,
-                equivalentStressType::vonMises
-            );
     }
 
+    if
+    (
+        rigidity_->active()
+     && rigidity_->stress() == rigidRegions::stressSource::elastic
+     && !elasticity_->active()
+    )
     {
-        const dictionary& dict = modelDict("friction");
-        frictionActive_ = dict.get<Switch>("active");
-        frictionImplicit_ = dict.getOrDefault<Switch>("implicit", true);
+        FatalIOErrorInFunction(rigidityDict)
+            << "Entry 'stress elastic' in " << rigidityDict.name()
+            << " needs 'elasticity { active true; }'"
+            << exit(FatalIOError);
     }
 
-    // The models come with the next versions: say so rather than ignore them
-    if (elasticity_->active()) rejectUnimplemented("elasticity");
-    if (rigidityActive_) rejectUnimplemented("rigidity");
-    if (frictionActive_) rejectUnimplemented("friction");
+    stress_.writeOpt() = active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
 }
 
 
@@ -155,12 +139,22 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     phaseNames_(phaseNames),
     phaseName_(),
     elasticity_(),
-    rigidityActive_(false),
-    cohesion_(0),
-    frictionCoefficient_(0),
-    equivalentStress_(equivalentStressType::vonMises),
-    frictionActive_(false),
-    frictionImplicit_(true)
+    criterion_(),
+    rigidity_(),
+    friction_(),
+    stress_
+    (
+        IOobject
+        (
+            "stress",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedSymmTensor(dimPressure, Zero)
+    )
 {
     readControls();
 }
@@ -177,6 +171,22 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
     );
 
     // elasticity: the divergence of the elastic stress (eq 3.6)
+    if (elasticity_->active())
+    {
+        tEqn.ref() += elasticity_->divStress(U);
+    }
+
+    // Internal friction of the plastic cells (eqs 2.37, 2.38)
+    if (friction_->active())
+    {
+        tEqn.ref() += friction_->divStress
+        (
+            U,
+            mesh_.lookupObject<volScalarField>("rho"),
+            mesh_.lookupObject<volScalarField>("p"),
+            rigidity_->active() ? &rigidity_->rigid() : nullptr
+        );
+    }
 
     return tEqn;
 }
@@ -185,6 +195,67 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
 void Foam::rigidPlasticRheology::correct()
 {
     // elasticity: strain update (eq 3.4)
+    elasticity_->correct();
+
+    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
+    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
+
+    // Rigid regions (thesis 2.5.2.5): after the pressure correction
+    if (rigidity_->active())
+    {
+        volVectorField& U = mesh_.lookupObjectRef<volVectorField>("U");
+        surfaceScalarField& phi =
+            mesh_.lookupObjectRef<surfaceScalarField>("phi");
+
+        const tmp<volSymmTensorField> tau
+        (
+            rigidity_->stress() == rigidRegions::stressSource::elastic
+          ? elasticity_->stress()
+          : rigidity_->strainRateStress(U, rho)
+        );
+        rigidity_->correct(U, phi, rho, p, tau());
+    }
+
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName());
+
+    // The budget of the dense phase: its volume and kinetic energy
+    {
+        const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+        const scalarField& V = mesh_.V();
+        const scalarField& a = alpha.primitiveField();
+        const scalar volume = gSum(a*V);
+        const scalar kinetic =
+            gSum(0.5*a*rho.primitiveField()*magSqr(U.primitiveField())*V);
+        Info<< "Dense phase " << phaseName_ << ": volume "
+            << setprecision(15) << volume << " kineticEnergy " << kinetic
+            << setprecision(IOstream::defaultPrecision()) << endl;
+    }
+
+    if (mesh_.time().writeTime())
+    {
+        stress_ = alpha*(shearStress() - p*symmTensor::I);
+    }
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::rigidPlasticRheology::shearStress() const
+{
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
+    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
+
+    if (elasticity_->active())
+    {
+        // alpha k_em E: divided by alpha again below, so use E itself
+        return elasticity_->modulus()*mesh_.lookupObject<volSymmTensorField>("E");
+    }
+    if (friction_->active())
+    {
+        return friction_->stress(U, rho, p);
+    }
+    return rigidity_->strainRateStress(U, rho);
 }
 
 
@@ -193,6 +264,10 @@ Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
     scalar factor = GREAT;
 
     // elasticity: the elastic Courant number limit (maxElasticCo)
+    if (elasticity_->active())
+    {
+        factor = min(factor, elasticity_->deltaTFactor());
+    }
 
     return factor;
 }

@@ -39,6 +39,15 @@ Description
     active model are required, those of an inactive one are checked if given.
     With every model inactive the solver is interFoam.
 
+    Rigidity and friction share the Mohr-Coulomb criterion of 'rigidity'
+    (cohesion, frictionCoefficient, equivalentStress), which are required
+    when either is active. With rigidity on, 'stress elastic;' in 'rigidity'
+    takes the stress of the rigid test from the elasticity model.
+
+    Fields written when a model is active: stress (-p I + tau, tau the
+    elastic, friction or strain-rate-estimate shear stress of the dense
+    phase), rigid, rigidBody (rigidity), E and sigmaE (elasticity).
+
     The solver calls, per time step:
     - divStress(U): the rheology's stresses in the momentum equation;
     - correct(): after the PIMPLE loop, update the elastic strain and
@@ -55,9 +64,11 @@ SourceFiles
 #include "IOdictionary.H"
 #include "volFields.H"
 #include "fvMatrices.H"
-#include "Enum.H"
 #include "Switch.H"
 #include "elasticStrain.H"
+#include "mohrCoulomb.H"
+#include "rigidRegions.H"
+#include "internalFriction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,16 +83,6 @@ class rigidPlasticRheology
 :
     public IOdictionary
 {
-public:
-
-    //- Reduction of a stress to one equivalent value (thesis eqs 2.9-2.12)
-    enum class equivalentStressType { vonMises, tresca, rankine };
-
-    static const Enum<equivalentStressType> equivalentStressTypeNames;
-
-
-private:
-
     // Private data
 
         const fvMesh& mesh_;
@@ -95,15 +96,17 @@ private:
         //- Elastic strain and plastic flow
         autoPtr<elasticStrain> elasticity_;
 
-        // Rigidity
-        bool rigidityActive_;
-        scalar cohesion_;
-        scalar frictionCoefficient_;
-        equivalentStressType equivalentStress_;
+        //- The Mohr-Coulomb yield criterion of rigidity and friction
+        autoPtr<mohrCoulomb> criterion_;
 
-        // Friction
-        bool frictionActive_;
-        bool frictionImplicit_;
+        //- Mohr-Coulomb rigid regions
+        autoPtr<rigidRegions> rigidity_;
+
+        //- Internal friction of the plastic cells
+        autoPtr<internalFriction> friction_;
+
+        //- The stress of the dense phase, -p I + tau ("stress"), written
+        volSymmTensorField stress_;
 
 
     // Private Member Functions
@@ -113,8 +116,9 @@ private:
 
         void readControls();
 
-        //- FatalIOError for a model switched on that this version lacks
-        void rejectUnimplemented(const word& model) const;
+        //- The shear stress of the dense phase: elastic, friction or the
+        //  strain-rate estimate, by what is active
+        tmp<volSymmTensorField> shearStress() const;
 
         rigidPlasticRheology(const rigidPlasticRheology&) = delete;
         void operator=(const rigidPlasticRheology&) = delete;
@@ -137,24 +141,17 @@ public:
         word alphaName() const { return "alpha." + phaseName_; }
 
         const elasticStrain& elasticity() const { return *elasticity_; }
-
-        bool rigidityActive() const { return rigidityActive_; }
-        bool frictionActive() const { return frictionActive_; }
+        const mohrCoulomb& criterion() const { return *criterion_; }
+        const rigidRegions& rigidity() const { return *rigidity_; }
+        const internalFriction& friction() const { return *friction_; }
 
         //- Any model on: otherwise the solver is plain interFoam
         bool active() const
         {
             return
-                elasticity_->active() || rigidityActive_ || frictionActive_;
+                elasticity_->active() || rigidity_->active()
+             || friction_->active();
         }
-
-        scalar cohesion() const { return cohesion_; }
-        scalar frictionCoefficient() const { return frictionCoefficient_; }
-        equivalentStressType equivalentStress() const
-        {
-            return equivalentStress_;
-        }
-        bool frictionImplicit() const { return frictionImplicit_; }
 
 
         // Evolution

@@ -1,0 +1,679 @@
+#include "rigidRegions.H"
+#include "cellSize.H"
+#include "regionSplit.H"
+#include "syncTools.H"
+#include "wallFvPatch.H"
+#include "slipFvPatchFields.H"
+#include "partialSlipFvPatchFields.H"
+#include "coulombFrictionFvPatchVectorField.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
+#include "fixedValueFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::rigidRegions::stressSource>
+Foam::rigidRegions::stressSourceNames
+({
+    { stressSource::strainRate, "strainRate" },
+    { stressSource::elastic, "elastic" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Sum two bodies' accumulated quantities (for the parallel reduction)
+struct sumBodyOp
+{
+    void operator()(Foam::rigidRegions::body& a, const Foam::rigidRegions::body& b) const
+    {
+        a.mass += b.mass;
+        a.centre += b.centre;
+        a.momentum += b.momentum;
+        a.angularMomentum += b.angularMomentum;
+        a.inertia += b.inertia;
+        a.nCells += b.nCells;
+        a.stickFaces += b.stickFaces;
+        a.slipArea += b.slipArea;
+        a.frictionForce += b.frictionForce;
+        a.slipFaces += b.slipFaces;
+    }
+};
+
+
+//- Reduce a list of bodies over all processors
+void reduceBodies(Foam::List<Foam::rigidRegions::body>& bodies)
+{
+    using namespace Foam;
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    // Pack into a scalar list: 1 + 3 + 3 + 3 + 6 + 1 + 1 + 3 + 1 + 1 = 23
+    const label n = 23;
+    scalarList buf(n*bodies.size(), Zero);
+    forAll(bodies, bi)
+    {
+        const rigidRegions::body& b = bodies[bi];
+        scalar* q = &buf[n*bi];
+        label k = 0;
+        q[k++] = b.mass;
+        for (direction d = 0; d < 3; ++d) q[k++] = b.centre[d];
+        for (direction d = 0; d < 3; ++d) q[k++] = b.momentum[d];
+        for (direction d = 0; d < 3; ++d) q[k++] = b.angularMomentum[d];
+        for (direction d = 0; d < 6; ++d) q[k++] = b.inertia[d];
+        q[k++] = b.nCells;
+        q[k++] = b.stickFaces;
+        for (direction d = 0; d < 3; ++d) q[k++] = b.slipArea[d];
+        q[k++] = b.frictionForce;
+        q[k++] = b.slipFaces;
+    }
+    Pstream::listCombineGather(buf, plusEqOp<scalar>());
+    Pstream::listCombineScatter(buf);
+    forAll(bodies, bi)
+    {
+        rigidRegions::body& b = bodies[bi];
+        const scalar* q = &buf[n*bi];
+        label k = 0;
+        b.mass = q[k++];
+        for (direction d = 0; d < 3; ++d) b.centre[d] = q[k++];
+        for (direction d = 0; d < 3; ++d) b.momentum[d] = q[k++];
+        for (direction d = 0; d < 3; ++d) b.angularMomentum[d] = q[k++];
+        for (direction d = 0; d < 6; ++d) b.inertia[d] = q[k++];
+        b.nCells = label(q[k++] + 0.5);
+        b.stickFaces = label(q[k++] + 0.5);
+        for (direction d = 0; d < 3; ++d) b.slipArea[d] = q[k++];
+        b.frictionForce = q[k++];
+        b.slipFaces = label(q[k++] + 0.5);
+    }
+}
+
+
+//- w with I w = L on the directions where I is not singular
+Foam::vector solveAngular(const Foam::symmTensor& I, const Foam::vector& L)
+{
+    using namespace Foam;
+    const scalar scale = mag(tr(I));
+    if (scale < VSMALL)
+    {
+        return Zero;
+    }
+    const vector lambda(eigenValues(I));
+    const tensor axes(eigenVectors(I, lambda));
+    vector w(Zero);
+    for (direction k = 0; k < 3; ++k)
+    {
+        if (lambda[k] > 1e-10*scale)
+        {
+            const vector e(axes.row(k));
+            w += ((e & L)/lambda[k])*e;
+        }
+    }
+    return w;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::rigidRegions::rigidRegions
+(
+    const fvMesh& mesh,
+    const mohrCoulomb& criterion,
+    const word& alphaName,
+    const dictionary& dict
+)
+:
+    mesh_(mesh),
+    criterion_(criterion),
+    alphaName_(alphaName),
+    active_(false),
+    stress_(stressSource::strainRate),
+    report_(false),
+    rigid_
+    (
+        IOobject
+        (
+            "rigid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    ),
+    rigidBody_
+    (
+        IOobject
+        (
+            "rigidBody",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("rigidBody", dimless, -1)
+    ),
+    bodies_()
+{
+    read(dict);
+    mesh.setFluxRequired("pRigid");
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::rigidRegions::markRigidCells
+(
+    const volScalarField& alpha,
+    const volScalarField& p,
+    const volSymmTensorField& tau
+)
+{
+    const equivalentStress& measure = criterion_.measure();
+    scalarField& rigid = rigid_.primitiveFieldRef();
+    forAll(rigid, celli)
+    {
+        rigid[celli] =
+            (
+                alpha[celli] > 0.5
+             && measure.value(tau[celli]) < criterion_.yieldStress(p[celli])
+            ) ? 1 : 0;
+    }
+    rigid_.correctBoundaryConditions();
+}
+
+
+Foam::labelList Foam::rigidRegions::findBodies(label& nBodies) const
+{
+    const scalarField& rigid = rigid_.primitiveField();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+
+    // Rigid state of the cells across coupled (processor, cyclic) faces
+    const label nBoundaryFaces = mesh_.nBoundaryFaces();
+    boolList neighbourRigid(nBoundaryFaces, false);
+    for (label facei = mesh_.nInternalFaces(); facei < mesh_.nFaces(); ++facei)
+    {
+        neighbourRigid[facei - mesh_.nInternalFaces()] = rigid[own[facei]] > 0.5;
+    }
+    syncTools::swapBoundaryFaceList(mesh_, neighbourRigid);
+
+    // Faces between a rigid and a non-rigid cell separate regions, so that
+    // the non-rigid cells join into few large regions
+    boolList blockedFace(mesh_.nFaces(), false);
+    forAll(nei, facei)
+    {
+        blockedFace[facei] = (rigid[own[facei]] > 0.5) != (rigid[nei[facei]] > 0.5);
+    }
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (pp.coupled())
+        {
+            forAll(pp, i)
+            {
+                const label facei = pp.start() + i;
+                blockedFace[facei] =
+                    (rigid[own[facei]] > 0.5)
+                 != neighbourRigid[facei - mesh_.nInternalFaces()];
+            }
+        }
+    }
+
+    const regionSplit regions(mesh_, blockedFace);
+
+    // Regions holding rigid cells, compacted in region order
+    boolList rigidRegion(regions.nRegions(), false);
+    forAll(rigid, celli)
+    {
+        if (rigid[celli] > 0.5)
+        {
+            rigidRegion[regions[celli]] = true;
+        }
+    }
+    Pstream::listCombineGather(rigidRegion, orEqOp<bool>());
+    Pstream::listCombineScatter(rigidRegion);
+
+    labelList regionBody(regions.nRegions(), -1);
+    nBodies = 0;
+    forAll(rigidRegion, regioni)
+    {
+        if (rigidRegion[regioni])
+        {
+            regionBody[regioni] = nBodies++;
+        }
+    }
+
+    labelList cellBody(mesh_.nCells(), -1);
+    forAll(rigid, celli)
+    {
+        if (rigid[celli] > 0.5)
+        {
+            cellBody[celli] = regionBody[regions[celli]];
+        }
+    }
+    return cellBody;
+}
+
+
+void Foam::rigidRegions::sumBodies
+(
+    const labelList& cellBody,
+    const volVectorField& U,
+    const volScalarField& rho,
+    const volScalarField& p
+)
+{
+    const scalarField& V = mesh_.V();
+    const vectorField& C = mesh_.C();
+
+    // Mass and centre of mass
+    forAll(cellBody, celli)
+    {
+        const label bi = cellBody[celli];
+        if (bi >= 0)
+        {
+            const scalar m = rho[celli]*V[celli];
+            body& b = bodies_[bi];
+            b.mass += m;
+            b.centre += m*C[celli];
+            b.momentum += m*U[celli];
+            b.nCells += 1;
+        }
+    }
+    {
+        // Reduce mass, centre and momentum first: the moments need the centre
+        List<body> firstMoments(bodies_);
+        reduceBodies(firstMoments);
+        forAll(bodies_, bi)
+        {
+            body& b = bodies_[bi];
+            b = body();
+            b.mass = firstMoments[bi].mass;
+            b.centre = firstMoments[bi].centre/max(firstMoments[bi].mass, VSMALL);
+            b.momentum = firstMoments[bi].momentum;
+            b.nCells = firstMoments[bi].nCells;
+        }
+    }
+
+    // Angular momentum and inertia about the centre, wall contacts: local
+    // sums, reduced below
+    List<body> local(bodies_.size());
+    forAll(cellBody, celli)
+    {
+        const label bi = cellBody[celli];
+        if (bi >= 0)
+        {
+            const scalar m = rho[celli]*V[celli];
+            const vector r(C[celli] - bodies_[bi].centre);
+            local[bi].angularMomentum += m*(r ^ U[celli]);
+            local[bi].inertia += m*(magSqr(r)*symmTensor::I - sqr(r));
+        }
+    }
+
+    const fvPatchList& patches = mesh_.boundary();
+    forAll(patches, patchi)
+    {
+        if (!isA<wallFvPatch>(patches[patchi]))
+        {
+            continue;
+        }
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        const bool slipping =
+            isA<slipFvPatchVectorField>(Up)
+         || isA<partialSlipFvPatchVectorField>(Up);
+        const coulombFrictionFvPatchVectorField* coulombPtr =
+            isA<coulombFrictionFvPatchVectorField>(Up)
+          ? &refCast<const coulombFrictionFvPatchVectorField>(Up)
+          : nullptr;
+
+        const labelUList& faceCells = patches[patchi].faceCells();
+        const vectorField& Sf = patches[patchi].Sf();
+        const scalarField& pp = p.boundaryField()[patchi];
+        forAll(faceCells, i)
+        {
+            const label bi = cellBody[faceCells[i]];
+            if (bi < 0)
+            {
+                continue;
+            }
+            if (coulombPtr)
+            {
+                local[bi].slipArea += Sf[i];
+                local[bi].frictionForce +=
+                    coulombPtr->frictionCoefficient()*max(pp[i], scalar(0))*mag(Sf[i]);
+                local[bi].slipFaces += 1;
+            }
+            else if (slipping)
+            {
+                local[bi].slipArea += Sf[i];
+                local[bi].slipFaces += 1;
+            }
+            else
+            {
+                local[bi].stickFaces += 1;
+            }
+        }
+    }
+    reduceBodies(local);
+
+    forAll(bodies_, bi)
+    {
+        body& b = bodies_[bi];
+        b.angularMomentum = local[bi].angularMomentum;
+        b.inertia = local[bi].inertia;
+        b.stickFaces = local[bi].stickFaces;
+        b.slipArea = local[bi].slipArea;
+        b.frictionForce = local[bi].frictionForce;
+        b.slipFaces = local[bi].slipFaces;
+    }
+}
+
+
+void Foam::rigidRegions::solveBodies()
+{
+    const vector emptyDir(emptyDirection(mesh_));
+    const scalar deltaT = mesh_.time().deltaTValue();
+
+    forAll(bodies_, bi)
+    {
+        body& b = bodies_[bi];
+        b.velocity = b.momentum/max(b.mass, VSMALL);
+
+        if (mag(emptyDir) > 0)
+        {
+            // 2D: rotation about the empty direction only
+            const scalar Iee = emptyDir & b.inertia & emptyDir;
+            b.omega =
+                Iee > VSMALL
+              ? ((emptyDir & b.angularMomentum)/Iee)*emptyDir
+              : vector::zero;
+            // and no translation out of the plane
+            b.velocity -= (b.velocity & emptyDir)*emptyDir;
+        }
+        else
+        {
+            b.omega = solveAngular(b.inertia, b.angularMomentum);
+        }
+
+        if (b.stickFaces > 0)
+        {
+            // Held by the wall
+            b.velocity = Zero;
+            b.omega = Zero;
+        }
+        else if (b.slipFaces > 0)
+        {
+            b.omega = Zero;
+            const scalar magArea = mag(b.slipArea);
+            if (magArea > VSMALL)
+            {
+                const vector n(b.slipArea/magArea);     // out of the domain
+                const scalar vn = b.velocity & n;
+                if (vn > 0)
+                {
+                    b.velocity -= vn*n;
+                }
+                // Coulomb friction on the tangential velocity
+                const vector vt(b.velocity - (b.velocity & n)*n);
+                const scalar magVt = mag(vt);
+                const scalar dv = deltaT*b.frictionForce/max(b.mass, VSMALL);
+                if (magVt > VSMALL)
+                {
+                    b.velocity -= min(dv, magVt)*vt/magVt;
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::rigidRegions::project
+(
+    const labelList& cellBody,
+    volVectorField& U,
+    surfaceScalarField& phi
+) const
+{
+    const vectorField& C = mesh_.C();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // The body of the cell across each coupled face
+    labelList neighbourBody(mesh_.nBoundaryFaces(), -1);
+    for (label facei = nInternal; facei < mesh_.nFaces(); ++facei)
+    {
+        neighbourBody[facei - nInternal] = cellBody[own[facei]];
+    }
+    syncTools::swapBoundaryFaceList(mesh_, neighbourBody);
+
+    // 1. Every face of a rigid cell carries the flux of its body's motion.
+    //    Rigid motion is divergence free, so the rigid cells keep their
+    //    volume; the faces that carry it are closed to the correction below.
+    //    (Two rigid cells sharing a face are in the same body.)
+    const vectorField& Cf = mesh_.Cf();
+    const vectorField& Sf = mesh_.Sf();
+    surfaceScalarField open
+    (
+        IOobject("rigidOpenFaces", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar("open", dimless, 1)
+    );
+    auto rigidFlux = [this](label bi, const vector& x, const vector& S)
+    {
+        const body& b = bodies_[bi];
+        return (b.velocity + (b.omega ^ (x - b.centre))) & S;
+    };
+    forAll(nei, facei)
+    {
+        label bi = cellBody[own[facei]];
+        if (bi < 0) bi = cellBody[nei[facei]];
+        if (bi >= 0)
+        {
+            phi[facei] = rigidFlux(bi, Cf[facei], Sf[facei]);
+            open[facei] = 0;
+        }
+    }
+    surfaceScalarField::Boundary& phiBf = phi.boundaryFieldRef();
+    surfaceScalarField::Boundary& openBf = open.boundaryFieldRef();
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        const label start = fp.start();
+        const vectorField& Cfp = fp.Cf();
+        const vectorField& Sfp = fp.Sf();
+        forAll(fp, i)
+        {
+            const label facei = start + i;
+            label bi = cellBody[own[facei]];
+            if (fp.coupled() && bi < 0)
+            {
+                bi = neighbourBody[facei - nInternal];
+            }
+            if (bi >= 0)
+            {
+                // Walls keep their own flux (zero): the wall rule took the
+                // motion into the wall out of the body's velocity
+                if (fp.coupled() || !isA<wallFvPatch>(fp))
+                {
+                    phiBf[patchi][i] = rigidFlux(bi, Cfp[i], Sfp[i]);
+                }
+                openBf[patchi][i] = 0;
+            }
+        }
+    }
+
+    // 2. A velocity potential makes the flux divergence free in the other
+    //    cells again: laplacian(open, phiR) = div(phi), with phiR = 0 in the
+    //    rigid cells (whose faces are closed) and where p_rgh is fixed
+    const volScalarField& p_rgh = mesh_.lookupObject<volScalarField>("p_rgh");
+    wordList potentialTypes
+    (
+        p_rgh.boundaryField().size(),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    forAll(p_rgh.boundaryField(), patchi)
+    {
+        if (p_rgh.boundaryField()[patchi].fixesValue())
+        {
+            potentialTypes[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+    }
+    volScalarField phiR
+    (
+        IOobject("pRigid", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(dimArea/dimTime, Zero),
+        potentialTypes
+    );
+
+    fvScalarMatrix phiREqn(fvm::laplacian(open, phiR) == fvc::div(phi));
+
+    // Fixed at zero: the rigid cells, and any cell whose faces are all
+    // closed (a pocket between bodies), given a diagonal of the Laplacian's
+    // sign first
+    scalarField& diag = phiREqn.diag();
+    labelList fixedCells(mesh_.nCells());
+    label nFixed = 0;
+    forAll(cellBody, celli)
+    {
+        if (cellBody[celli] >= 0 || diag[celli] == 0)
+        {
+            fixedCells[nFixed++] = celli;
+            diag[celli] = -1;
+        }
+    }
+    fixedCells.setSize(nFixed);
+    phiREqn.setValues(fixedCells, scalarField(nFixed, Zero));
+
+    const dictionary& solvers = mesh_.solutionDict().subDict("solvers");
+    phiREqn.solve
+    (
+        mesh_.solverDict(solvers.found("pRigid") ? "pRigid" : "p_rghFinal")
+    );
+
+    const surfaceScalarField correction(phiREqn.flux());
+    phi -= correction;
+
+    // 3. The cell velocities: rigid motion in the bodies, the potential
+    //    correction elsewhere
+    U -= fvc::reconstruct(correction);
+    forAll(cellBody, celli)
+    {
+        const label bi = cellBody[celli];
+        if (bi >= 0)
+        {
+            const body& b = bodies_[bi];
+            U[celli] = b.velocity + (b.omega ^ (C[celli] - b.centre));
+        }
+    }
+    U.correctBoundaryConditions();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::rigidRegions::read(const dictionary& dict)
+{
+    active_ = dict.get<Switch>("active");
+    stress_ = stressSourceNames.getOrDefault("stress", dict, stressSource::strainRate);
+    report_ = dict.getOrDefault<Switch>("report", false);
+    const IOobject::writeOption w = active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
+    rigid_.writeOpt() = w;
+    rigidBody_.writeOpt() = w;
+}
+
+
+Foam::tmp<Foam::volSymmTensorField> Foam::rigidRegions::strainRateStress
+(
+    const volVectorField& U,
+    const volScalarField& rho
+) const
+{
+    const scalarField dx(cellSize(mesh_));
+    const scalar deltaT = mesh_.time().deltaTValue();
+
+    tmp<volSymmTensorField> ttau
+    (
+        new volSymmTensorField
+        (
+            IOobject("strainRateStress", mesh_.time().timeName(), mesh_),
+            symm(fvc::grad(U))
+        )
+    );
+    volSymmTensorField& tau = ttau.ref();
+    tau.dimensions().reset(dimPressure);
+    forAll(tau, celli)
+    {
+        tau[celli] *= rho[celli]*sqr(dx[celli])/deltaT;
+    }
+    // The boundary values are not used
+    tau.boundaryFieldRef() = symmTensor::zero;
+    return ttau;
+}
+
+
+void Foam::rigidRegions::correct
+(
+    volVectorField& U,
+    surfaceScalarField& phi,
+    const volScalarField& rho,
+    const volScalarField& p,
+    const volSymmTensorField& tau
+)
+{
+    const volScalarField& alpha = mesh_.lookupObject<volScalarField>(alphaName_);
+
+    markRigidCells(alpha, p, tau);
+
+    label nBodies = 0;
+    const labelList cellBody(findBodies(nBodies));
+
+    bodies_.setSize(nBodies);
+    bodies_ = body();
+    sumBodies(cellBody, U, rho, p);
+    solveBodies();
+    project(cellBody, U, phi);
+
+    scalarField& id = rigidBody_.primitiveFieldRef();
+    forAll(cellBody, celli)
+    {
+        id[celli] = cellBody[celli];
+    }
+    rigidBody_.correctBoundaryConditions();
+
+    label nRigid = 0;
+    forAll(cellBody, celli)
+    {
+        if (cellBody[celli] >= 0) ++nRigid;
+    }
+    reduce(nRigid, sumOp<label>());
+    Info<< "Rigid regions: " << nRigid << " rigid cells in " << nBodies
+        << " bodies" << endl;
+
+    if (report_)
+    {
+        forAll(bodies_, bi)
+        {
+            const body& b = bodies_[bi];
+            Info<< "    body " << bi << ": cells " << b.nCells
+                << " mass " << b.mass << " centre " << b.centre
+                << " momentum " << b.momentum
+                << " projected " << b.mass*b.velocity
+                << " velocity " << b.velocity << " omega " << b.omega
+                << " stick " << b.stickFaces << " slip " << b.slipFaces
+                << endl;
+        }
+    }
+}

@@ -1,0 +1,202 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::rigidRegions
+
+Description
+    Mohr-Coulomb rigid regions of the dense phase, projected to rigid-body
+    motion (Zhu & Bridson 2005; thesis 2.5.2.2-2.5.2.5):
+
+    1. a dense cell (alpha > 0.5) is rigid where the equivalent value of its
+       shear stress tau is below the yield stress c + mu max(p, 0);
+    2. rigid cells joined through faces form bodies R_i: OpenFOAM's
+       regionSplit, global across processors;
+    3. each body gets the velocity v + w x r that has its linear and angular
+       momentum (eqs 2.33-2.36): M v = sum rho u V, I w = sum r x rho u V,
+       I = sum rho V (|r|^2 Id - r r^T) about the centre of mass; in a 2D
+       case w is about the empty direction only. Where I is singular (a
+       body of one cell, a line of cells) w is the least-squares solution
+       on the non-singular directions (pseudo-inverse), so the projection
+       conserves the momentum of every body.
+
+    Bodies and walls (faces of 'wall' patches next to a body's cells):
+    - a body touching a wall whose velocity condition holds the material
+      (noSlip, fixedValue, ...) sticks to it: v = 0, w = 0, as sand at rest
+      on a rough floor;
+    - a body touching only slip or coulombFriction walls does not turn
+      (w = 0), loses the part of its velocity into the wall (along the mean
+      contact normal), and its tangential velocity is reduced by Coulomb
+      friction, |dv| = dt sum(mu_w max(p, 0) |S_f|)/M, down to zero
+      (mu_w = 0 for slip).
+    So a heap at rest stays at rest and no body slides or turns through a
+    wall. A body starts to move again where its cells yield.
+
+    The shear stress is the strain-rate estimate tau = rho dx^2/dt D, the
+    stress that would cancel this step's deformation (thesis 2.5.2.5), or,
+    with elasticity on and 'stress elastic;', the elastic stress k_em E.
+
+    Dictionary: the 'rigidity' sub-dictionary of constant/rheologyProperties
+    \verbatim
+    rigidity
+    {
+        active      true;
+        cohesion    5;              // c [Pa]
+        frictionCoefficient 0.6;    // mu [-]
+        equivalentStress vonMises;  // vonMises | tresca | rankine
+        stress      strainRate;     // strainRate (default) | elastic
+        report      false;          // print the bodies each step
+    }
+    \endverbatim
+
+    Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere).
+
+SourceFiles
+    rigidRegions.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rigidRegions_H
+#define rigidRegions_H
+
+#include "mohrCoulomb.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "Enum.H"
+
+namespace Foam
+{
+
+class rigidRegions
+{
+public:
+
+    //- Where the shear stress of the rigid test comes from
+    enum class stressSource { strainRate, elastic };
+
+    static const Enum<stressSource> stressSourceNames;
+
+    //- The motion and contacts of one body
+    struct body
+    {
+        scalar mass = 0;
+        vector centre = Zero;
+        vector momentum = Zero;
+        vector angularMomentum = Zero;
+        symmTensor inertia = Zero;
+        label nCells = 0;
+        // Contacts with walls
+        label stickFaces = 0;
+        vector slipArea = Zero;         // sum of S_f of slip/friction faces
+        scalar frictionForce = 0;       // sum of mu_w max(p, 0) |S_f|
+        label slipFaces = 0;
+        // Result
+        vector velocity = Zero;
+        vector omega = Zero;
+    };
+
+
+private:
+
+    // Private data
+
+        const fvMesh& mesh_;
+
+        const mohrCoulomb& criterion_;
+
+        const word alphaName_;
+
+        bool active_;
+
+        stressSource stress_;
+
+        bool report_;
+
+        //- 1 in rigid cells, 0 elsewhere
+        volScalarField rigid_;
+
+        //- Body id in rigid cells, -1 elsewhere
+        volScalarField rigidBody_;
+
+        //- The bodies of the last correct()
+        List<body> bodies_;
+
+
+    // Private Member Functions
+
+        //- Mark the rigid cells
+        void markRigidCells
+        (
+            const volScalarField& alpha,
+            const volScalarField& p,
+            const volSymmTensorField& tau
+        );
+
+        //- Connected components of the rigid cells: a body index per cell
+        //  (-1 outside), the same in serial and parallel up to numbering
+        labelList findBodies(label& nBodies) const;
+
+        //- Mass, momenta, inertia and wall contacts of every body
+        void sumBodies
+        (
+            const labelList& cellBody,
+            const volVectorField& U,
+            const volScalarField& rho,
+            const volScalarField& p
+        );
+
+        //- The rigid motion of each body, with the wall rule
+        void solveBodies();
+
+        //- Replace U (and the flux inside the bodies) by the rigid motion
+        void project
+        (
+            const labelList& cellBody,
+            volVectorField& U,
+            surfaceScalarField& phi
+        ) const;
+
+
+public:
+
+    //- Construct from the 'rigidity' dictionary
+    rigidRegions
+    (
+        const fvMesh& mesh,
+        const mohrCoulomb& criterion,
+        const word& alphaName,
+        const dictionary& dict
+    );
+
+    bool active() const { return active_; }
+
+    stressSource stress() const { return stress_; }
+
+    const volScalarField& rigid() const { return rigid_; }
+
+    const List<body>& bodies() const { return bodies_; }
+
+    //- The strain-rate estimate of the shear stress, rho dx^2/dt D
+    tmp<volSymmTensorField> strainRateStress
+    (
+        const volVectorField& U,
+        const volScalarField& rho
+    ) const;
+
+    //- Find the rigid regions for the shear stress tau and project U and
+    //  phi to rigid-body motion in them
+    void correct
+    (
+        volVectorField& U,
+        surfaceScalarField& phi,
+        const volScalarField& rho,
+        const volScalarField& p,
+        const volSymmTensorField& tau
+    );
+
+    void read(const dictionary& dict);
+};
+
+} // End namespace Foam
+
+#endif
