@@ -5,3 +5,8 @@ add_executable(retileTests
 )
 target_link_libraries(retileTests PRIVATE crevasseRetile crevasseSurface GTest::gtest_main)
 gtest_discover_tests(retileTests DISCOVERY_TIMEOUT 60)
+
+if(TARGET retileSurface AND TARGET surfaceQuality)
+    add_test(NAME retileCommands
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/commandTest.sh $<TARGET_FILE:retileSurface> $<TARGET_FILE:surfaceQuality>)
+endif()
