@@ -350,13 +350,15 @@ void CrackSurface::iterate() {
         const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
         if (!(pv.value > toughness_[e.vertex])) continue;
         touched.clear();
-        if (!splitNode(e.vertex, pv, touched)) {
-            gaveUp[e.vertex] = 1;
+        const bool split = splitNode(e.vertex, pv, touched);
+        if (split) {
+            ++splits;
+            ++stats_.splits;
+        } else {
             ++stats_.failedSplits;
-            continue;
         }
-        ++splits;
-        ++stats_.splits;
+        // Re-evaluate every vertex the attempt touched (a failed attempt may still have
+        // refined the mesh), with the new topology and tip boosts.
         std::sort(touched.begin(), touched.end());
         touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
         gaveUp.resize(points_.size(), 0);
@@ -372,6 +374,7 @@ void CrackSurface::iterate() {
             const PrincipalValue p = largestEigen(z);
             if (p.value > toughness_[w]) queue.push({p.value, w, version_[w]});
         }
+        if (!split) gaveUp[e.vertex] = 1;
     }
     relax(params_.relaxationSteps);
     ++stats_.iterations;

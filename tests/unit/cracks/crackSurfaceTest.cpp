@@ -186,8 +186,9 @@ TEST(CrackGrowth, ClampStopsASliverFromBreakingEverything) {
     EXPECT_TRUE(finite);
     const int failingBaseline = baseline.countFailingNodes(), failing = clamped.countFailingNodes();
     std::cout << "[ facts    ] no sliver: " << failingBaseline << " of " << baseline.pointCount()
-              << " nodes failing, max |sigma| " << maxBaseline << "; sliver, clamp on: " << failing << " failing, max |sigma| "
-              << maxClamped << "\n";
+              << " nodes failing, max |sigma| " << maxBaseline << "; sliver, clamp on: " << failing << " of "
+              << clamped.pointCount() << " failing, max |sigma| " << maxClamped << ", sliver |sigma| "
+              << clamped.stress(sliver).norm() << " (kappa cap " << clamped.kappaMax() << ")\n";
     EXPECT_LT(failing, failingBaseline + 20 + failingBaseline / 10);
     EXPECT_LT(failing, clamped.pointCount() / 10);
     EXPECT_LT(maxClamped, 1.5 * maxBaseline);
