@@ -7,6 +7,7 @@ add_executable(surfaceTests
 )
 find_package(VTK COMPONENTS CommonCore CommonDataModel IOXML REQUIRED)
 target_link_libraries(surfaceTests PRIVATE crevasseSurface GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(surfaceTests PRIVATE CREVASSE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../..")
 gtest_discover_tests(surfaceTests DISCOVERY_TIMEOUT 60)
 
 # libFuzzer targets for the mesh readers (sources and seed corpus in tests/fuzz). They are
@@ -38,8 +39,22 @@ if(CREVASSE_FUZZ AND EXISTS ${fuzzSourceDir}/fuzzMeshReader.cpp)
         endforeach()
         set(commonSources mesh.cpp topology.cpp checks.cpp ioCommon.cpp)
         set(fuzzers)
-        foreach(format Off Obj Stl Ply)
+        # The .vtp reader goes through VTK (not instrumented itself; our conversion code is).
+        get_target_property(vtkIncludes VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
+        set(vtkFlags)
+        foreach(dir ${vtkIncludes})
+            list(APPEND vtkFlags -isystem ${dir})
+        endforeach()
+        foreach(lib CommonCore CommonDataModel CommonExecutionModel IOXML IOXMLParser IOCore)
+            list(APPEND vtkFlags $<TARGET_FILE:VTK::${lib}>)
+        endforeach()
+        foreach(format Off Obj Stl Ply Vtp)
             string(TOLOWER ${format} lower)
+            set(extraFlags)
+            set(runs 20000)
+            if(format STREQUAL "Vtp")
+                set(extraFlags ${vtkFlags})
+            endif()
             set(sources ${fuzzSourceDir}/fuzzMeshReader.cpp ${surfaceSourceDir}/src/io${format}.cpp)
             foreach(s ${commonSources})
                 list(APPEND sources ${surfaceSourceDir}/src/${s})
@@ -49,7 +64,7 @@ if(CREVASSE_FUZZ AND EXISTS ${fuzzSourceDir}/fuzzMeshReader.cpp)
                 OUTPUT ${binary}
                 COMMAND ${CREVASSE_FUZZ_CXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
                         -fno-sanitize-recover=undefined -DCREVASSE_FUZZ_READER=${format} ${includeFlags}
-                        ${sources} -o ${binary}
+                        ${sources} ${extraFlags} -o ${binary}
                 DEPENDS ${sources} ${surfaceSourceDir}/src/ioDetail.hpp
                         ${surfaceSourceDir}/include/crevasse/surface/io.hpp
                         ${surfaceSourceDir}/include/crevasse/surface/mesh.hpp
@@ -58,11 +73,15 @@ if(CREVASSE_FUZZ AND EXISTS ${fuzzSourceDir}/fuzzMeshReader.cpp)
                 COMMENT "Building libFuzzer target fuzz${format}Reader"
                 VERBATIM)
             list(APPEND fuzzers ${binary})
-            add_test(NAME surfaceFuzz.${lower}Reader
-                     COMMAND ${CMAKE_COMMAND} -DFUZZER=${binary} -DSEEDS=${fuzzSourceDir}/corpus/${lower}
-                             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${lower} -DDICT=${fuzzSourceDir}/${lower}.dict
-                             -DRUNS=20000 -P ${fuzzSourceDir}/runFuzzer.cmake)
-            set_tests_properties(surfaceFuzz.${lower}Reader PROPERTIES TIMEOUT 600 LABELS fuzz)
+            # VTK 9.1's own XML reader crashes on some malformed files (example in
+            # tests/fuzz/vtkKnownCrashes): the .vtp target is built for manual runs only.
+            if(NOT format STREQUAL "Vtp")
+                add_test(NAME surfaceFuzz.${lower}Reader
+                         COMMAND ${CMAKE_COMMAND} -DFUZZER=${binary} -DSEEDS=${fuzzSourceDir}/corpus/${lower}
+                                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${lower} -DDICT=${fuzzSourceDir}/${lower}.dict
+                                 -DRUNS=${runs} -P ${fuzzSourceDir}/runFuzzer.cmake)
+                set_tests_properties(surfaceFuzz.${lower}Reader PROPERTIES TIMEOUT 600 LABELS fuzz)
+            endif()
         endforeach()
         add_custom_target(surfaceFuzzers ALL DEPENDS ${fuzzers})
     else()

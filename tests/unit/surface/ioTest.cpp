@@ -325,3 +325,58 @@ TEST(MeshIO, FailedWriteLeavesNoFile) {
     EXPECT_EQ(readText(path), "previous");
     EXPECT_THROW(writeMesh(sampleMesh(), tempDir() + "noSuchDir/x.off"), MeshIOError);
 }
+
+TEST(MeshIO, VtpFieldOnLinesAndTrianglesSharesOneCellArray) {
+    TriangleMesh mesh = sampleMesh();
+    mesh.triangleData["crack"] = makeField(FieldKind::scalar, mesh.triangles.size(), -2.5);
+    const std::string path = tempDir() + "shared.vtp";
+    writeMesh(mesh, path);
+    const TriangleMesh back = readMesh(path);
+    expectSameFields(mesh.triangleData, back.triangleData);
+    expectSameFields(mesh.lineData, back.lineData);
+    // Same name with different kinds cannot share a VTK cell array.
+    mesh.triangleData["opening"] = makeField(FieldKind::scalar, mesh.triangles.size());
+    try {
+        writeMesh(mesh, tempDir() + "conflict.vtp");
+        ADD_FAILURE() << "no error";
+    } catch (const MeshIOError& e) {
+        EXPECT_NE(std::string(e.what()).find("'opening'"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fileExists(tempDir() + "conflict.vtp"));
+}
+
+TEST(MeshIO, PlyPolygonsAreFanTriangulatedWithTheirData) {
+    const std::string path = tempDir() + "pentagon.ply";
+    writeText(path, "ply\nformat ascii 1.0\nelement vertex 5\nproperty double x\nproperty double y\nproperty double z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nproperty double q_x\nproperty double q_y\n"
+                    "property double q_z\nend_header\n1 0 0\n0.309017 0.951057 0\n-0.809017 0.587785 0\n"
+                    "-0.809017 -0.587785 0\n0.309017 -0.951057 0\n5 0 1 2 3 4 7 8 9\n");
+    const TriangleMesh m = readMesh(path);
+    ASSERT_EQ(m.triangles.size(), 3u);
+    EXPECT_NEAR(surfaceArea(m), 2.5 * std::sin(2 * std::acos(-1.0) / 5), 1e-5);  // regular pentagon, radius 1
+    ASSERT_TRUE(m.triangleData.count("q"));
+    EXPECT_EQ(m.triangleData.at("q").kind, FieldKind::vector);
+    EXPECT_EQ(m.triangleData.at("q").values, (std::vector<double>{7, 8, 9, 7, 8, 9, 7, 8, 9}));
+}
+
+TEST(MeshIO, VtpPolygonsStripsPolylinesAndFullTensors) {
+    // Seed file of the fuzz corpus: one vertex cell, a 3-point polyline, a quad polygon and a
+    // 5-point strip; cell data "tag" (1 2 3 4 in VTK cell order) and a 9-component tensor.
+    const TriangleMesh m = readMesh(std::string(CREVASSE_SOURCE_DIR) + "/tests/fuzz/corpus/vtp/polygonStripLine.vtp");
+    ASSERT_EQ(m.points.size(), 5u);
+    EXPECT_EQ(m.lines, (std::vector<Segment>{{0, 1}, {1, 2}}));
+    ASSERT_EQ(m.triangles.size(), 2u + 3u);
+    EXPECT_EQ(m.triangles[0], (Triangle{0, 1, 2}));
+    EXPECT_EQ(m.triangles[1], (Triangle{0, 2, 3}));
+    // Strip 0 1 3 2 4: (0 1 3), (3 1 2) flipped to keep the orientation, (3 2 4).
+    EXPECT_EQ(m.triangles[2], (Triangle{0, 1, 3}));
+    EXPECT_EQ(m.triangles[3], (Triangle{3, 1, 2}));
+    EXPECT_EQ(m.triangles[4], (Triangle{3, 2, 4}));
+    EXPECT_EQ(m.lineData.at("tag").values, (std::vector<double>{2, 2}));
+    EXPECT_EQ(m.triangleData.at("tag").values, (std::vector<double>{3, 3, 4, 4, 4}));
+    // Full tensor 1..9 (row-major) -> symmetric part xx xy xz yy yz zz.
+    const std::vector<double> expected = {1, 3, 5, 5, 7, 9};
+    const auto& full = m.triangleData.at("full");
+    EXPECT_EQ(full.kind, FieldKind::symmTensor);
+    EXPECT_EQ(std::vector<double>(full.values.begin(), full.values.begin() + 6), expected);
+}
