@@ -105,6 +105,48 @@ TEST(Steps, AreaWeightedSamplingFollowsArea) {
     EXPECT_NEAR((mean / n - triangleCentre(m, 1)).norm(), 0.0, 0.01);
 }
 
+TEST(Steps, RepulsionSpreadsPointsEvenly) {
+    const TriangleMesh flat = heightFieldPatch([](double x, double y) { return 0.05 * x * y; }, 0.0, 1.0, 20);
+    const SurfaceGeometry g = analyseSurface(flat);
+    const int n = 300;
+    std::mt19937_64 rng(9);
+    std::vector<SurfacePoint> points = sampleAreaWeighted(g, {n}, rng);
+    std::vector<char> movable(points.size(), 1);
+    movable[0] = 0;   // a fixed point
+    const SurfacePoint fixed = points[0];
+    auto nearestDistances = [&] {
+        std::vector<double> d(points.size(), 1e9);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            for (std::size_t j = 0; j < points.size(); ++j)
+                if (i != j) d[i] = std::min(d[i], (points[i].position - points[j].position).norm());
+        return d;
+    };
+    auto spread = [](const std::vector<double>& d, double& lo, double& cv) {
+        double mean = 0, var = 0;
+        lo = 1e9;
+        for (double v : d) mean += v, lo = std::min(lo, v);
+        mean /= d.size();
+        for (double v : d) var += (v - mean) * (v - mean);
+        cv = std::sqrt(var / d.size()) / mean;
+    };
+    double loBefore, cvBefore, loAfter, cvAfter;
+    spread(nearestDistances(), loBefore, cvBefore);
+    repel(g, points, movable, 2.0 * std::sqrt(g.totalArea / n), 0.15, 60);
+    spread(nearestDistances(), loAfter, cvAfter);
+    const double hexagonal = std::sqrt(2.0 * g.totalArea / (std::sqrt(3.0) * n));
+    EXPECT_LT(loBefore, 0.25 * hexagonal);   // random points clump
+    EXPECT_GT(loAfter, 0.6 * hexagonal);     // repelled points keep their distance
+    EXPECT_GT(cvBefore, 0.3);
+    EXPECT_LT(cvAfter, 0.15);
+    EXPECT_EQ(points[0].position, fixed.position);
+    for (const SurfacePoint& p : points) {   // still on the surface, inside the patch
+        const Vec3 b = barycentric(g, p.triangle, p.position);
+        EXPECT_GT(b.minCoeff(), 0.0);
+        EXPECT_NEAR((fromBarycentric(g, p.triangle, b) - p.position).norm(), 0.0, 1e-14);
+        EXPECT_NEAR(p.position.z(), 0.05 * p.position.x() * p.position.y(), 0.05 / 400);   // bilinear vs planar
+    }
+}
+
 TEST(Steps, SimplePolygonTest) {
     const std::vector<Eigen::Vector2d> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     EXPECT_TRUE(isSimpleCounterClockwise(square));
