@@ -165,44 +165,6 @@ Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
 }
 
 
-Foam::tmp<Foam::volTensorField> Foam::elasticStrain::denseGradU
-(
-    const volVectorField& U
-) const
-{
-    const volScalarField& a = alpha();
-
-    // Face velocity weighted by the dense phase: at a face between the
-    // dense phase and air it is the dense side's, so the free surface is
-    // traction-free and the air's velocity does not strain the material
-    const surfaceScalarField af(fvc::interpolate(a));
-    surfaceVectorField Uf(fvc::interpolate(a*U)/max(af, SMALL));
-    const surfaceVectorField Ulin(fvc::interpolate(U));
-
-    vectorField& Ufi = Uf.primitiveFieldRef();
-    forAll(Ufi, facei)
-    {
-        if (af[facei] < alphaMin)
-        {
-            Ufi[facei] = Ulin[facei];
-        }
-    }
-    surfaceVectorField::Boundary& Ufb = Uf.boundaryFieldRef();
-    forAll(Ufb, patchi)
-    {
-        forAll(Ufb[patchi], facei)
-        {
-            if (af.boundaryField()[patchi][facei] < alphaMin)
-            {
-                Ufb[patchi][facei] = Ulin.boundaryField()[patchi][facei];
-            }
-        }
-    }
-
-    return fvc::surfaceIntegrate(mesh_.Sf()*Uf);
-}
-
-
 void Foam::elasticStrain::rotate(const volTensorField& gradU)
 {
     // The old-time strain, stored for this time step now if not yet: the
@@ -365,7 +327,9 @@ void Foam::elasticStrain::correct()
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
 
-    const volTensorField gradU(denseGradU(U));
+    // The plain (Gauss linear) gradient: exact for rigid motion, so a
+    // rigidly moving or turning body builds no strain, at its surface too
+    const volTensorField gradU(fvc::grad(U));
 
     // 1. Co-rotation of the stored strain over the step
     if (objective_)

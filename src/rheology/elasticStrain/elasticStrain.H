@@ -114,9 +114,6 @@ class elasticStrain
         //- The smaller dense-phase fraction of the two cells of each face
         tmp<surfaceScalarField> faceAlpha() const;
 
-        //- Gradient of U from face velocities weighted by the dense phase
-        tmp<volTensorField> denseGradU(const volVectorField& U) const;
-
         //- Turn E.oldTime() with the material over the step
         void rotate(const volTensorField& gradU);
 
