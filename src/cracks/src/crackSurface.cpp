@@ -771,17 +771,22 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
 // ---------------------------------------------------------------------------------------
 // Crack sets
 
+std::map<int, int> CrackSurface::crackNumbers() const {
+    // Crack roots numbered 0, 1, ... in the order of their first edge (by vertex ids).
+    std::vector<std::pair<EdgeKey, int>> raw(crackEdges_.begin(), crackEdges_.end());
+    std::sort(raw.begin(), raw.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::map<int, int> numbers;
+    for (const auto& [key, id] : raw) numbers.emplace(crackRoot(id), int(numbers.size()));
+    return numbers;
+}
+
 std::vector<CrackSurface::CrackEdge> CrackSurface::crackEdges() const {
+    const std::map<int, int> numbers = crackNumbers();
     std::vector<CrackEdge> out;
-    for (const auto& [key, id] : crackEdges_) out.push_back({key.a, key.b, crackRoot(id)});
+    for (const auto& [key, id] : crackEdges_) out.push_back({key.a, key.b, numbers.at(crackRoot(id))});
     std::sort(out.begin(), out.end(), [](const CrackEdge& x, const CrackEdge& y) {
         return x.a < y.a || (x.a == y.a && x.b < y.b);
     });
-    std::map<int, int> renumber;
-    for (CrackEdge& e : out) {
-        auto it = renumber.emplace(e.crackId, int(renumber.size())).first;
-        e.crackId = it->second;
-    }
     return out;
 }
 
@@ -799,46 +804,28 @@ std::vector<int> CrackSurface::tipVertices() const {
 }
 
 CrackSet CrackSurface::crackSet() const {
-    CrackSet set;
-    const std::vector<CrackEdge> edges = crackEdges();
-    std::map<int, int> pointIndex;  // origin -> crack point (numbered below, by origin)
-    auto pointOf = [&](int v) { pointIndex.emplace(origin_[v], -1); };
-    std::set<std::array<int, 3>> unique;  // (origin a, origin b, id)
-    for (const CrackEdge& e : edges) {
-        int a = origin_[e.a], b = origin_[e.b];
-        if (a > b) std::swap(a, b);
-        unique.insert({a, b, e.crackId});
-        pointOf(e.a);
-        pointOf(e.b);
+    // One crack point per origin (copies share it), numbered in origin order.
+    const std::map<int, int> numbers = crackNumbers();
+    std::map<std::pair<int, int>, int> edges;  // (origin a < origin b) -> crack number
+    std::map<int, int> pointIndex;             // origin -> crack point
+    for (const auto& [key, id] : crackEdges_) {
+        const int a = origin_[key.a], b = origin_[key.b];
+        edges.emplace(std::make_pair(std::min(a, b), std::max(a, b)), numbers.at(crackRoot(id)));
+        pointIndex.emplace(a, -1);
+        pointIndex.emplace(b, -1);
     }
-    for (const auto& [v, tip] : tips_) pointOf(v);
+    for (const auto& [v, tip] : tips_) pointIndex.emplace(origin_[v], -1);
+    CrackSet set;
     for (auto& [o, index] : pointIndex) {
         index = int(set.points.size());
         set.points.push_back(points_[o]);
     }
-    std::set<std::pair<int, int>> seenPairs;
-    for (const auto& u : unique) {
-        if (!seenPairs.insert({u[0], u[1]}).second) continue;
-        set.edges.push_back({pointIndex[u[0]], pointIndex[u[1]], u[2]});
-    }
-    // Renumbered id of a raw crack id: via any edge with that root.
-    std::map<int, int> rootToId;
-    for (const auto& [key, id] : crackEdges_) rootToId[crackRoot(id)] = -1;
-    {
-        std::vector<CrackEdge> raw;
-        for (const auto& [key, id] : crackEdges_) raw.push_back({key.a, key.b, crackRoot(id)});
-        std::sort(raw.begin(), raw.end(), [](const CrackEdge& x, const CrackEdge& y) {
-            return x.a < y.a || (x.a == y.a && x.b < y.b);
-        });
-        int next = 0;
-        for (const CrackEdge& e : raw)
-            if (rootToId[e.crackId] < 0) rootToId[e.crackId] = next++;
-    }
+    for (const auto& [ab, number] : edges) set.edges.push_back({pointIndex[ab.first], pointIndex[ab.second], number});
     for (int v : tipVertices()) {
         const Tip& tip = tips_.at(v);
-        const int root = crackRoot(tip.crackId);
-        auto it = rootToId.find(root);
-        set.tips.push_back({pointIndex[origin_[v]], it != rootToId.end() ? it->second : int(rootToId.size()), tip.boost});
+        auto it = numbers.find(crackRoot(tip.crackId));
+        const int number = it != numbers.end() ? it->second : int(numbers.size());  // a tip without edges
+        set.tips.push_back({pointIndex[origin_[v]], number, tip.boost});
     }
     return set;
 }

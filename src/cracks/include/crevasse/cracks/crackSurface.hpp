@@ -40,6 +40,7 @@
 #include "crevasse/surface/topology.hpp"
 
 #include <cstdint>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <unordered_map>
@@ -157,6 +158,7 @@ private:
     int edgeTriangleCount(int a, int b) const;
     int findOrNewCrackId(int v);
     int crackRoot(int id) const;
+    std::map<int, int> crackNumbers() const;  // crack root -> output crack id
     void mergeCracks(int a, int b);
 
     CrackParameters params_;
