@@ -97,6 +97,32 @@ AngleStatistics angleStatistics(const TriangleMesh& mesh) {
 }
 
 namespace {
+std::vector<double> normalTurns(const TriangleMesh& mesh) {
+    const EdgeTable edges = buildEdgeTable(mesh);
+    std::vector<double> turns;
+    for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+        if (edges.edgeTriangles[e].size() != 2) continue;
+        const Vec3 a = triangleNormal(mesh, edges.edgeTriangles[e][0]);
+        const Vec3 b = triangleNormal(mesh, edges.edgeTriangles[e][1]);
+        turns.push_back(std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI);
+    }
+    return turns;
+}
+}  // namespace
+
+int sharpEdges(const TriangleMesh& mesh, double degrees) {
+    int count = 0;
+    for (double t : normalTurns(mesh)) count += t > degrees;
+    return count;
+}
+
+double largestDihedralTurn(const TriangleMesh& mesh) {
+    double worst = 0;
+    for (double t : normalTurns(mesh)) worst = std::max(worst, t);
+    return worst;
+}
+
+namespace {
 
 // Vertices, edge midpoints and area-weighted random points of a surface.
 std::vector<Vec3> samplesOf(const TriangleMesh& mesh, int randomSamples, std::uint64_t seed) {
@@ -184,6 +210,7 @@ std::vector<std::pair<std::string, std::string>> qualityRows(const TriangleMesh&
     std::string histogram;
     for (int b = 0; b < 6; ++b) histogram += (b ? " " : "") + std::to_string(angles.minimumAngleHistogram[b]);
     row("min angle histogram (10 deg bins)", histogram);
+    row("largest normal turn at an edge [deg]", num(largestDihedralTurn(mesh), "%.2f"));
     if (reference) {
         const DistanceStatistics d = hausdorffDistance(mesh, *reference, randomSamples);
         const double diag = d.diagonal > 0 ? d.diagonal : 1.0;

@@ -52,3 +52,12 @@ TEST(Quality, HausdorffOfAShiftedPatchIsTheShift) {
     EXPECT_NEAR(e.bToA, std::sqrt(2.0), 1e-12);   // the far corner (2, 2) to (1, 1)
     EXPECT_NEAR(maxVertexDistance(a, big), 0.0, 1e-12);
 }
+
+TEST(Quality, NormalTurnAtAFold) {
+    TriangleMesh m;   // two triangles on edge (0, 1), folded by 90 degrees
+    m.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 0), Vec3(0.5, 0, 1)};
+    m.triangles = {{0, 2, 1}, {0, 1, 3}};
+    EXPECT_NEAR(largestDihedralTurn(m), 90.0, 1e-12);
+    EXPECT_EQ(sharpEdges(m, 60.0), 1);
+    EXPECT_EQ(sharpEdges(m, 95.0), 0);
+}

@@ -49,6 +49,8 @@ TEST(Retile, SphereAt2000Vertices) {
     EXPECT_EQ(angles.degenerateTriangles, 0);
     EXPECT_GT(angles.smallestAngle, 1.0);
     EXPECT_GE(angles.fractionMinimumAtLeast20, 0.90);
+    // No folds: neighbouring triangles of a 2000-vertex sphere turn by a few degrees only.
+    EXPECT_LT(largestDihedralTurn(r.mesh), 20.0);
     // Chords of a convex surface: slightly less volume, but close.
     EXPECT_NEAR(enclosedVolume(r.mesh) / enclosedVolume(sphere), 1.0, 0.02);
     EXPECT_LT(enclosedVolume(r.mesh), enclosedVolume(sphere));
@@ -64,7 +66,8 @@ TEST(Retile, TorusKeepsGenusOne) {
     const double diag = boundingBoxDiagonal(torus);
     EXPECT_LE(maxVertexDistance(r.mesh, torus), 1e-9 * diag);
     EXPECT_LT(hausdorffDistance(r.mesh, torus, 20000).hausdorff, 0.01 * diag);
-    EXPECT_GE(angleStatistics(r.mesh).fractionMinimumAtLeast20, 0.85);
+    EXPECT_GE(angleStatistics(r.mesh).fractionMinimumAtLeast20, 0.90);
+    EXPECT_LT(largestDihedralTurn(r.mesh), 40.0);
 }
 
 TEST(Retile, OpenPatchKeepsItsBoundary) {

@@ -36,6 +36,12 @@ struct AngleStatistics {
 std::array<double, 3> triangleAngles(const TriangleMesh& mesh, int t);
 AngleStatistics angleStatistics(const TriangleMesh& mesh);
 
+// Interior edges whose two triangles' normals differ by more than `degrees`
+// (folds: on a smooth surface tiled finely these are errors).
+int sharpEdges(const TriangleMesh& mesh, double degrees = 60.0);
+// Largest angle between the normals of two triangles sharing an edge, degrees.
+double largestDihedralTurn(const TriangleMesh& mesh);
+
 struct DistanceStatistics {
     double aToB = 0;        // max over samples of a of the distance to b
     double bToA = 0;
