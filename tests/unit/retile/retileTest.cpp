@@ -3,6 +3,7 @@
 #include "crevasse/retile/quality.hpp"
 #include "crevasse/retile/retile.hpp"
 #include "crevasse/retile/surfaceDistance.hpp"
+#include "crevasse/surface/checks.hpp"
 #include "crevasse/surface/topology.hpp"
 #include "testSurfaces.hpp"
 
@@ -30,6 +31,13 @@ void expectSameTopology(const TriangleMesh& in, const TriangleMesh& out) {
     EXPECT_EQ(b.components, a.components);
     EXPECT_EQ(b.boundaryLoops, a.boundaryLoops);
     EXPECT_NO_THROW(validateRetileInput(out));   // 2-manifold, oriented, no zero-area triangle
+    // The same facts from the surface library's independent checker.
+    const MeshReport ri = checkMesh(in), ro = checkMesh(out);
+    EXPECT_TRUE(ro.isClean()) << describe(ro);
+    EXPECT_EQ(ro.eulerCharacteristic, ri.eulerCharacteristic);
+    EXPECT_EQ(ro.components, ri.components);
+    EXPECT_EQ(ro.boundaryLoops.size(), ri.boundaryLoops.size());
+    EXPECT_TRUE(ro.unreferencedPoints.empty());
 }
 
 }  // namespace
