@@ -261,6 +261,25 @@ TEST(CrackSets, RoundTripAndReopenOnTheWeldedMesh) {
     EXPECT_EQ(reopened.tipVertices().size(), cs.tipVertices().size());
     EXPECT_EQ(checkMesh(reopened.cutMesh()).boundaryLoops.size(), checkMesh(cut).boundaryLoops.size());
     EXPECT_EQ(formatCrackSet(reopened.crackSet()), text);
+
+    // Edges that the mesh does not have (lost by a re-tiling, say) are counted, not cut.
+    CrackSet withLost = set;
+    withLost.points.push_back(Vec3(0.5, 0.5, 0.25));  // no mesh vertex there
+    withLost.edges.push_back({0, int(withLost.points.size()) - 1, 0});
+    CrackSurface partly(welded, isotropic(0));
+    EXPECT_EQ(partly.applyCrackSet(withLost), 1);
+    EXPECT_EQ(partly.crackEdges().size(), cs.crackEdges().size());
+}
+
+// Without cracks the distance field is the bounding-box diagonal everywhere.
+TEST(CrackOutput, NoCracksGiveTheDiagonalAsDistance) {
+    CrackParameters p = isotropic(5);
+    p.toughness = 100.0;
+    CrackSurface cs(irregularSquare(), p);
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs);
+    EXPECT_TRUE(out.lines.empty());
+    for (double d : out.pointData.at("crackDistance").values) EXPECT_NEAR(d, std::sqrt(2.0), 1e-12);
 }
 
 // Continue growing from a saved state: the output's crackStress plus the crack set.

@@ -15,7 +15,7 @@
 //     iterations          150;    // N_T   (>= 0)
 //     splitsPerIteration  6;      // eta   (>= 1)
 //     relaxationSteps     3;      // R     (>= 0)
-//     relaxationRate      0.005;  // dt    (>= 0)
+//     relaxationRate      0.005;  // dt    (>= 0; explicit steps: diverge above ~0.15)
 //     propagation         0.95;   // alpha in [0, 1]
 //     snapAngle           15;     // degrees: use an existing edge closer than this
 //     boundarySnapAngle   25;     // degrees: the same toward a boundary or crack edge
