@@ -28,6 +28,7 @@ Usage
 
 #include "fvCFD.H"
 #include "timeSelector.H"
+#include "clockTime.H"
 
 #include "freeSurfaceSettings.H"
 #include "freeSurfaceExtraction.H"
@@ -74,7 +75,9 @@ int main(int argc, char *argv[])
 
         mesh.readUpdate();
 
+        clockTime clock;
         const freeSurfacePiece piece(extractFreeSurface(mesh, settings));
+        const scalar extractTime = returnReduce(clock.timeIncrement(), maxOp<scalar>());
         const scalar denseVolume = returnReduce(piece.denseVolume, sumOp<scalar>());
         const scalar maxAlpha = returnReduce(piece.maxAlpha, maxOp<scalar>());
 
@@ -82,6 +85,7 @@ int main(int argc, char *argv[])
         (
             gatherFreeSurface(piece, weldTolerance)
         );
+        const scalar gatherTime = clock.timeIncrement();
 
         if (Pstream::master())
         {
@@ -104,6 +108,9 @@ int main(int argc, char *argv[])
             {
                 writeFreeSurface(surface, timeDir/"surface.obj");
             }
+            Info<< "    seconds: fields and extraction " << extractTime
+                << ", gather and weld " << gatherTime
+                << ", write " << clock.timeIncrement() << nl;
         }
     }
 

@@ -59,22 +59,40 @@ void keepOffIso(scalarField& values, const scalar iso)
 }
 
 
-// Per cell the mean of its points' values
+// Per cell the mean of the values at its faces' corners (one pass over the
+// faces, no cell-to-point addressing; on a hex every point counts 3 times,
+// so this is the plain mean of its 8 points)
 scalarField cellMeanOfPoints(const fvMesh& mesh, const scalarField& pVals)
 {
-    const labelListList& cellPoints = mesh.cellPoints();
-    scalarField cVals(mesh.nCells());
-    forAll(cVals, celli)
+    const faceList& faces = mesh.faces();
+    const labelList& owner = mesh.faceOwner();
+    const labelList& neighbour = mesh.faceNeighbour();
+
+    scalarField sum(mesh.nCells(), Zero);
+    labelList count(mesh.nCells(), Zero);
+    forAll(faces, facei)
     {
-        const labelList& pts = cellPoints[celli];
-        scalar sum = 0;
-        for (const label pointi : pts)
+        scalar faceSum = 0;
+        for (const label pointi : faces[facei])
         {
-            sum += pVals[pointi];
+            faceSum += pVals[pointi];
         }
-        cVals[celli] = sum/pts.size();
+        const label n = faces[facei].size();
+
+        sum[owner[facei]] += faceSum;
+        count[owner[facei]] += n;
+        if (facei < mesh.nInternalFaces())
+        {
+            sum[neighbour[facei]] += faceSum;
+            count[neighbour[facei]] += n;
+        }
     }
-    return cVals;
+
+    forAll(sum, celli)
+    {
+        sum[celli] /= count[celli];
+    }
+    return sum;
 }
 
 

@@ -15,7 +15,8 @@ Description
 
     The field contoured is alpha interpolated to the mesh points
     (volPointInterpolation); the value at a cell centre, the fifth corner
-    of the cell's tets, is the mean of the cell's point values, not the
+    of the cell's tets, is the mean of the cell's point values (each point
+    counted once per cell face it is on), not the
     cell's own alpha. A VOF volume fraction jumps from 0 to 1 within a cell
     or two, and the cell's own value disagrees with its interpolated
     corners: the surface then wrinkles in every cell (4 % too much area on
