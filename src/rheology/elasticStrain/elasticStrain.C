@@ -168,7 +168,11 @@ Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
 void Foam::elasticStrain::rotate(const volTensorField& gradU)
 {
     // The old-time strain, stored for this time step now if not yet: the
-    // ddt scheme then integrates from the rotated strain
+    // ddt scheme then integrates from the rotated strain. The first call
+    // of a run makes the old-time field, the second marks it stored for
+    // this time index (otherwise the ddt scheme's own oldTime() call would
+    // store E over the rotated field in the first step after a (re)start)
+    EPtr_->oldTime();
     volSymmTensorField& E0 = EPtr_->oldTime();
     const scalar dt = mesh_.time().deltaTValue();
 
