@@ -4,7 +4,7 @@ plain Python geometry; no code shared with the utility).
 
     checkSurface.py FILE.vtp [-sphere CX CY CZ R VOLUME]
                              [-linear elastic|pressureElastic|strainRate RHO DX DT]
-                             [-same OTHER.vtp]
+                             [-same OTHER.vtp] [-open NX NY NZ AREA]
 
 Always: triangles only, every edge on exactly two triangles traversed in
 opposite directions (closed, oriented 2-manifold), every vertex's triangles
@@ -16,6 +16,9 @@ one fan, no zero-area triangle, no duplicate vertices, one component.
     the linear fields of linearFields.py for that stress setting to 1e-10
     (relative to values of order 1 or more).
 -same: OTHER has the same vertex count, and area within 1e-9 relative.
+-open: instead of closed, a disc whose boundary edges all lie on the faces
+    of the unit cube (no holes), area within 0.5 % of AREA, normals towards
+    (NX NY NZ).
 Prints what it measured; exit 1 on the first failed check.
 """
 import math
@@ -74,37 +77,44 @@ def centre(points, t):
     return tuple((a[k] + b[k] + c[k]) / 3.0 for k in range(3))
 
 
-def checkTopology(points, tris):
+def checkTopology(points, tris, allowBoundary=False):
     edges = {}
     for ti, (a, b, c) in enumerate(tris):
         if len({a, b, c}) < 3:
             fail("triangle %d repeats a vertex" % ti)
         for e in ((a, b), (b, c), (c, a)):
             edges.setdefault(e, []).append(ti)
+    boundary = []
     for (a, b), on in edges.items():
         if len(on) != 1:
             fail("edge %d-%d traversed %d times in one direction" % (a, b, len(on)))
         if (b, a) not in edges:
-            fail("edge %d-%d is a boundary edge: the surface is not closed" % (a, b))
-    nEdges = len(edges) // 2
+            if not allowBoundary:
+                fail("edge %d-%d is a boundary edge: the surface is not closed" % (a, b))
+            boundary.append((a, b))
+    nEdges = (len(edges) + len(boundary)) // 2
 
-    # every vertex: its triangles form one fan (walk around it)
+    # every vertex: its triangles are one fan (connected across the spokes)
     around = {}
-    for ti, (a, b, c) in enumerate(tris):
-        for v, nxt in ((a, b), (b, c), (c, a)):
-            around.setdefault(v, {})[nxt] = ti
+    for ti, t in enumerate(tris):
+        for v in t:
+            around.setdefault(v, []).append(ti)
     for v, fan in around.items():
-        start = next(iter(fan))
-        seen, cur = 0, start
-        while True:
-            ti = fan[cur]
-            t = tris[ti]
-            k = t.index(v)
-            cur = t[(k + 2) % 3]   # the previous vertex of the triangle: next spoke
-            seen += 1
-            if cur == start or seen > len(fan):
-                break
-        if seen != len(fan):
+        group = {ti: ti for ti in fan}
+
+        def root(i):
+            while group[i] != i:
+                i = group[i]
+            return i
+        bySpoke = {}
+        for ti in fan:
+            for w in tris[ti]:
+                if w != v:
+                    bySpoke.setdefault(w, []).append(ti)
+        for on in bySpoke.values():
+            for ti in on[1:]:
+                group[root(ti)] = root(on[0])
+        if len({root(ti) for ti in fan}) != 1:
             fail("vertex %d: its %d triangles are not one fan" % (v, len(fan)))
 
     if len(around) != len(points):
@@ -119,8 +129,8 @@ def checkTopology(points, tris):
             i = parent[i]
         return i
     for (a, b), on in edges.items():
-        other = edges[(b, a)]
-        parent[find(on[0])] = find(other[0])
+        if (b, a) in edges:
+            parent[find(on[0])] = find(edges[(b, a)][0])
     components = len({find(i) for i in range(len(tris))})
 
     seenPoints = {}
@@ -140,19 +150,19 @@ def checkTopology(points, tris):
         area += ta
         volume += dot(a, cross(b, c)) / 6.0
     euler = len(points) - nEdges + len(tris)
-    print("points %d, triangles %d, edges %d, Euler characteristic %d, components %d"
-          % (len(points), len(tris), nEdges, euler, components))
+    print("points %d, triangles %d, edges %d, boundary edges %d, Euler characteristic %d, components %d"
+          % (len(points), len(tris), nEdges, len(boundary), euler, components))
     print("area %.9g, enclosed volume %.9g, smallest triangle area %.3g" % (area, volume, smallest))
     if components != 1:
         fail("%d components, expected 1" % components)
-    return euler, area, volume
+    return euler, area, volume, boundary
 
 
 def main(argv):
     path = argv[1]
     poly, points, tris = read(path)
-    euler, area, volume = checkTopology(points, tris)
     args = argv[2:]
+    euler, area, volume, boundary = checkTopology(points, tris, "-open" in args)
     while args:
         opt = args.pop(0)
         if opt == "-sphere":
@@ -208,13 +218,34 @@ def main(argv):
         elif opt == "-same":
             other = args.pop(0)
             _, op, ot = read(other)
-            oe, oa, ov = checkTopology(op, ot)
+            oe, oa, ov, ob = checkTopology(op, ot, bool(boundary))
             print("compared with %s: vertices %d vs %d, area %.12g vs %.12g (%.2g relative)"
                   % (other, len(points), len(op), area, oa, abs(area / oa - 1)))
             if len(op) != len(points):
                 fail("vertex counts differ")
             if abs(area / oa - 1) > 1e-9:
                 fail("areas differ")
+        elif opt == "-open":
+            # a surface through the unit cube: boundary edges only on its faces,
+            # area, normals towards +n
+            nx, ny, nz, exactArea = (float(args.pop(0)) for _ in range(4))
+            onFaces = all(min(min(abs(p[k]), abs(p[k] - 1.0)) for k in range(3)) < 1e-9
+                          for e in boundary for p in (points[e[0]], points[e[1]]))
+            wrongWay = sum(1 for t in tris
+                           if dot(cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]])),
+                                  (nx, ny, nz)) <= 0)
+            areaError = area / exactArea - 1.0
+            print("open: Euler characteristic %d, %d boundary edges all on the domain boundary: %s, "
+                  "area %.9g vs %.9g (%+.4f %%), %d triangles facing the wrong way"
+                  % (euler, len(boundary), onFaces, area, exactArea, 100 * areaError, wrongWay))
+            if euler != 1 or not boundary:
+                fail("not one disc")
+            if not onFaces:
+                fail("a boundary edge inside the domain: a hole")
+            if abs(areaError) > 0.005:
+                fail("area off by more than 0.5 %")
+            if wrongWay:
+                fail("%d triangles face into the dense phase" % wrongWay)
         else:
             fail("unknown option " + opt)
     print("OK " + path)
