@@ -546,3 +546,45 @@ TEST(CrackGrowth, ExtremeSettingsKeepTheMeshSound) {
         ++run;
     }
 }
+
+// Input fields travel with the cut: point fields are interpolated on inserted vertices
+// (exact for a linear field) and copied to vertex copies; triangle fields come from the
+// parent triangle, whose area contains the child.
+TEST(CrackOutput, InputFieldsAreCarriedThroughTheCut) {
+    TriangleMesh input = irregularSquare(6);
+    Field velocity = makeField(FieldKind::vector, input.points.size());
+    for (std::size_t v = 0; v < input.points.size(); ++v) {
+        const Vec3& q = input.points[v];
+        velocity.values[3 * v + 0] = 1.0 + q.x();
+        velocity.values[3 * v + 1] = 2.0 * q.y() - q.x();
+        velocity.values[3 * v + 2] = 0.5;
+    }
+    input.pointData["velocity"] = velocity;
+    Field parent = makeField(FieldKind::scalar, input.triangles.size());
+    for (std::size_t t = 0; t < input.triangles.size(); ++t) parent.values[t] = double(t);
+    input.triangleData["parent"] = parent;
+
+    CrackSurface cs(input, isotropic(40));
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs);
+    ASSERT_GT(out.points.size(), input.points.size() + 100);
+    const Field& v = out.pointData.at("velocity");
+    for (std::size_t i = 0; i < out.points.size(); ++i) {
+        const Vec3& q = out.points[i];
+        EXPECT_NEAR(v.values[3 * i + 0], 1.0 + q.x(), 1e-12);
+        EXPECT_NEAR(v.values[3 * i + 1], 2.0 * q.y() - q.x(), 1e-12);
+        EXPECT_NEAR(v.values[3 * i + 2], 0.5, 1e-12);
+    }
+    const Field& p = out.triangleData.at("parent");
+    for (int t = 0; t < int(out.triangles.size()); ++t) {
+        const Triangle& par = input.triangles[std::size_t(p.values[t])];
+        const Vec3 c = triangleCentre(out, t);
+        // Barycentric coordinates of the child's centre in the parent: all >= 0.
+        const Vec3 a = input.points[par[0]], b = input.points[par[1]], d = input.points[par[2]];
+        const double area = (b - a).cross(d - a).z();
+        const double l0 = (b - c).cross(d - c).z() / area, l1 = (d - c).cross(a - c).z() / area;
+        EXPECT_GE(l0, -1e-12);
+        EXPECT_GE(l1, -1e-12);
+        EXPECT_GE(1.0 - l0 - l1, -1e-12);
+    }
+}
