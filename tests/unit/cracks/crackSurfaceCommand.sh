@@ -32,6 +32,10 @@ iterations 60;
 DICT
 
 "$exe" -help | grep -q "^Usage: crackSurface IN OUT" || fail "-help prints no usage"
+# The example dictionary shipped with the command parses and runs.
+if [ -n "${CRACK_EXAMPLE_DICT:-}" ]; then
+    "$exe" grid.off ex.vtp -dict "$CRACK_EXAMPLE_DICT" > log 2>&1 || fail "example dictionary run failed: $(cat log)"
+fi
 
 "$exe" grid.off a.vtp -dict crackDict -seed 4 -saveCracks a.cracks > log 2>&1 || fail "run a failed: $(cat log)"
 "$exe" grid.off b.vtp -dict crackDict -seed 4 > log 2>&1 || fail "run b failed: $(cat log)"
