@@ -27,7 +27,9 @@ const char* usage =
     "  -damping W          repulsion damping in [0, 1] (default 0.15)\n"
     "  -fixed FILE         points that must become vertices and never move (crack points):\n"
     "                      one \"x y z\" per line, '#' comments; each is snapped to the\n"
-    "                      nearest point of IN (at most 1e-3 of the bounding-box diagonal away)\n"
+    "                      nearest point of IN (at most 1e-3 of the bounding-box diagonal away);\n"
+    "                      OUT then has a point field fixedPoint: the point's number in FILE\n"
+    "                      (0, 1, ...; a repeated point keeps its last number), -1 elsewhere\n"
     "  -noFlips            skip the final edge-flip pass that raises the minimum angle\n"
     "  -help               this text\n"
     "\n"
@@ -124,7 +126,13 @@ int main(int argc, char** argv) {
             current = in;
         }
         const auto start = std::chrono::steady_clock::now();
-        const crevasse::RetileResult r = crevasse::retileSurface(mesh, options);
+        crevasse::RetileResult r = crevasse::retileSurface(mesh, options);
+        if (!options.fixedPoints.empty()) {
+            // Which output vertex is which fixed point (line order of the file; -1 for the others).
+            crevasse::Field which = crevasse::makeField(crevasse::FieldKind::scalar, r.mesh.points.size(), -1.0);
+            for (std::size_t i = 0; i < r.fixedVertex.size(); ++i) which.values[r.fixedVertex[i]] = double(i);
+            r.mesh.pointData["fixedPoint"] = which;
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         current = out;
         crevasse::writeMesh(r.mesh, out);

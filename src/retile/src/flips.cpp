@@ -76,4 +76,27 @@ int flipForQuality(EditableMesh& mesh, const SurfaceGeometry& g, const std::vect
     return flips;
 }
 
+bool restoreEdge(EditableMesh& mesh, int a, int b) {
+    if (mesh.hasEdge(a, b)) return true;
+    for (int t : mesh.pointTriangles[a]) {
+        const Triangle& tri = mesh.triangles[t];
+        const int k = cornerOf(tri, a);
+        const int c = tri[(k + 1) % 3], d = tri[(k + 2) % 3];
+        int other = -1;
+        for (int s : mesh.pointTriangles[d])
+            if (s != t && cornerOf(mesh.triangles[s], c) >= 0) other = s;
+        if (other < 0 || cornerOf(mesh.triangles[other], b) < 0) continue;
+        // (a, c, d) and (d, c, b) become (a, c, b) and (a, b, d).
+        const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
+        const Vec3 oldNormal = (unitNormal(pa, pc, pd) + unitNormal(pd, pc, pb)).normalized();
+        if (unitNormal(pa, pc, pb).dot(oldNormal) <= 0 || unitNormal(pa, pb, pd).dot(oldNormal) <= 0) return false;
+        mesh.removeTriangle(t);
+        mesh.removeTriangle(other);
+        mesh.addTriangle({a, c, b});
+        mesh.addTriangle({a, b, d});
+        return true;
+    }
+    return false;
+}
+
 }  // namespace crevasse::retile

@@ -214,6 +214,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
 
     // Fixed points: snapped to the surface, duplicates merged.
     std::vector<SurfacePoint> fixed;
+    std::vector<int> fixedSlot;   // entry of `fixed` for each options.fixedPoints[i]
     for (std::size_t i = 0; i < options.fixedPoints.size(); ++i) {
         const Vec3& p = options.fixedPoints[i];
         if (!p.allFinite()) throw RetileError("fixed point " + std::to_string(i) + " has a non-finite coordinate");
@@ -226,11 +227,21 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
                << " from the surface (more than " << options.fixedPointTolerance << " x diagonal)";
             throw RetileError(os.str());
         }
-        bool duplicate = false;
-        for (const SurfacePoint& f : fixed) duplicate |= (f.position - q).norm() <= 1e-12 * g.diagonal;
-        if (!duplicate) fixed.push_back({q, t});
+        int slot = -1;
+        for (std::size_t f = 0; f < fixed.size() && slot < 0; ++f)
+            if ((fixed[f].position - q).norm() <= 1e-12 * g.diagonal) slot = int(f);
+        if (slot < 0) {
+            slot = int(fixed.size());
+            fixed.push_back({q, t});
+        }
+        fixedSlot.push_back(slot);
     }
     result.fixedPoints = int(fixed.size());
+    for (const auto& e : options.fixedEdges)
+        for (int i : e)
+            if (i < 0 || i >= int(options.fixedPoints.size()))
+                throw RetileError("fixed edge refers to fixed point " + std::to_string(i) + " of " +
+                                  std::to_string(options.fixedPoints.size()));
 
     std::mt19937_64 rng(options.seed);
     std::vector<SurfacePoint> points = sampleAreaWeighted(g, shareByArea(g, freeCount, 4), rng);
@@ -248,6 +259,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         where.push_back({PointLocation::onEdge, boundary.edge[i], boundary.parameter[i]});
     }
     result.boundaryCandidates = int(boundary.points.size());
+    const int firstFixed = int(points.size());
     for (const SurfacePoint& f : fixed) {
         points.push_back(f);
         movable.push_back(0);
@@ -296,10 +308,21 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
         if (inserted.vertexOfPoint[i] >= int(input.points.size())) sourceTriangle[inserted.vertexOfPoint[i]] = points[i].triangle;
     if (options.improveQuality)
         result.flips = flipForQuality(mesh, g, sourceTriangle, options.flipTolerance * g.diagonal);
+    for (const auto& e : options.fixedEdges) {
+        const int a = inserted.vertexOfPoint[firstFixed + fixedSlot[e[0]]];
+        const int b = inserted.vertexOfPoint[firstFixed + fixedSlot[e[1]]];
+        if (a == b) continue;
+        if (mesh.hasEdge(a, b)) continue;
+        if (restoreEdge(mesh, a, b))
+            ++result.restoredFixedEdges;
+        else
+            ++result.missingFixedEdges;
+    }
     lap("edge flips");
 
     std::vector<int> newIndex;
     result.mesh = mesh.compact(&newIndex);
+    for (int slot : fixedSlot) result.fixedVertex.push_back(newIndex[inserted.vertexOfPoint[firstFixed + slot]]);
     transferFields(g, points, inserted.vertexOfPoint, newIndex, sourceTriangle, result.mesh);
     lap("output");
     return result;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 using namespace crevasse;
@@ -135,11 +136,35 @@ TEST(Retile, FixedPointsBecomeVertices) {
     EXPECT_EQ(r.remainingOldVertices, 0);
     EXPECT_EQ(r.mesh.points.size(), 800u + 14u);
     expectSameTopology(sphere, r.mesh);
-    for (const Vec3& f : options.fixedPoints) {
-        double nearest = std::numeric_limits<double>::max();
-        for (const Vec3& p : r.mesh.points) nearest = std::min(nearest, (p - f).norm());
-        EXPECT_LE(nearest, 1e-12) << f.transpose();
+    ASSERT_EQ(r.fixedVertex.size(), options.fixedPoints.size());
+    for (std::size_t i = 0; i < options.fixedPoints.size(); ++i) {
+        const Vec3& f = options.fixedPoints[i];
+        EXPECT_LE((r.mesh.points[r.fixedVertex[i]] - f).norm(), 1e-12) << f.transpose();
     }
+}
+
+TEST(Retile, CrackEdgesBetweenFixedPointsAreKept) {
+    // A crack: a polyline of fixed points along a circle of latitude, about one edge length apart.
+    const TriangleMesh sphere = test::unitSphere(30);
+    const SurfaceDistance onSphere(sphere);
+    RetileOptions options;
+    options.vertices = 1000;
+    const double spacing = std::sqrt(2.0 * surfaceArea(sphere) / (std::sqrt(3.0) * options.vertices));
+    const double z = 0.3, ring = std::sqrt(1 - z * z);
+    const int count = 12;
+    for (int i = 0; i < count; ++i) {
+        const double a = i * spacing / ring;
+        options.fixedPoints.push_back(onSphere.closestPoint(Vec3(ring * std::cos(a), ring * std::sin(a), z)));
+        if (i > 0) options.fixedEdges.push_back({i - 1, i});
+    }
+    const RetileResult r = retileSurface(sphere, options);
+    EXPECT_EQ(r.mesh.points.size(), 1000u + count);
+    EXPECT_EQ(r.missingFixedEdges, 0);
+    std::printf("crack edges restored by a flip: %d of %zu\n", r.restoredFixedEdges, options.fixedEdges.size());
+    expectSameTopology(sphere, r.mesh);
+    const EdgeTable edges = buildEdgeTable(r.mesh);
+    for (const auto& e : options.fixedEdges)
+        EXPECT_GE(edges.find(r.fixedVertex[e[0]], r.fixedVertex[e[1]]), 0) << e[0] << "-" << e[1];
 }
 
 TEST(Retile, TwoComponentsStayTwo) {

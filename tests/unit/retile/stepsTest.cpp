@@ -254,3 +254,23 @@ TEST(Steps, TetrahedronVertexCannotBeRemoved) {
     EXPECT_FALSE(removeVertex(mesh, 3));
     EXPECT_EQ(mesh.compact().triangles.size(), 4u);
 }
+
+TEST(Steps, RestoreEdgeFlipsTheSeparatingEdge) {
+    // Square 0-1-2-3 split by diagonal (0, 2): restoring (1, 3) flips it.
+    TriangleMesh quad;
+    quad.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+    quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+    EditableMesh mesh(quad);
+    ASSERT_FALSE(mesh.hasEdge(1, 3));
+    EXPECT_TRUE(restoreEdge(mesh, 1, 3));
+    EXPECT_TRUE(mesh.hasEdge(1, 3));
+    EXPECT_FALSE(mesh.hasEdge(0, 2));
+    const TriangleMesh out = mesh.compact();
+    EXPECT_NEAR(surfaceArea(out), 1.0, 1e-15);
+    for (int t = 0; t < 2; ++t) EXPECT_GT(triangleNormal(out, t).z(), 0.99);
+    // A non-convex quad (the flip would fold a triangle over): refused.
+    quad.points[2] = Vec3(0.3, 0.3, 0);
+    EditableMesh dart(quad);
+    EXPECT_FALSE(restoreEdge(dart, 1, 3));
+    EXPECT_TRUE(dart.hasEdge(0, 2));
+}

@@ -29,6 +29,7 @@
 
 #include "crevasse/surface/mesh.hpp"
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,10 @@ struct RetileOptions {
     int repulsionSteps = 100;         // thesis author's value
     double damping = 0.15;            // thesis author's value, in [0, 1]
     std::vector<Vec3> fixedPoints;    // snapped to the surface, never moved, become vertices
+    // Pairs of fixedPoints indices (crack edges) that should be edges of the result: after
+    // re-tiling, a missing one is restored by flipping the edge that separates its ends
+    // where they are opposite corners of two triangles (thesis 3.5).
+    std::vector<std::array<int, 2>> fixedEdges;
     double fixedPointTolerance = 1e-3;   // max distance of a fixed point to the surface, x diagonal
     double boundaryCornerAngle = 40.0;   // degrees
     bool improveQuality = true;          // final edge-flip pass
@@ -64,6 +69,9 @@ struct RetileResult {
     int mergedCandidates = 0;       // candidates that fell on another one (dropped)
     int remainingOldVertices = 0;   // old vertices no projection plane could remove
     int flips = 0;                  // edges flipped by the quality pass
+    std::vector<int> fixedVertex;   // output vertex of each options.fixedPoints entry
+    int restoredFixedEdges = 0;     // fixedEdges that had to be restored by a flip
+    int missingFixedEdges = 0;      // fixedEdges that are not edges of the result
     std::vector<std::pair<std::string, double>> timings;   // seconds per phase, in order
 };
 

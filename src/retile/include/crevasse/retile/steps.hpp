@@ -197,6 +197,11 @@ bool removeVertex(EditableMesh& mesh, int v);
 // Flips interior edges while that raises the smaller minimum angle of the two
 // triangles, the new edge's midpoint stays within `tolerance` of the surface, and the
 // new triangles' normals stay within ~25 degrees of the old ones. Points never move.
+// Makes (a, b) an edge if a and b are the far corners of two triangles sharing an edge,
+// by flipping that edge (only if both new triangles face the way the old pair did).
+// Returns true if (a, b) is an edge afterwards.
+bool restoreEdge(EditableMesh& mesh, int a, int b);
+
 // sourceTriangle: an input triangle each mesh point lies on (for the local distance search).
 int flipForQuality(EditableMesh& mesh, const SurfaceGeometry& g, const std::vector<int>& sourceTriangle,
                    double tolerance, int maxPasses = 30);
