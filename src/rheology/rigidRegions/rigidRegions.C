@@ -136,6 +136,7 @@ Foam::rigidRegions::rigidRegions
     active_(false),
     stress_(stressSource::strainRate),
     report_(false),
+    surfaceAlpha_(0.01),
     rigid_
     (
         IOobject
@@ -180,14 +181,55 @@ void Foam::rigidRegions::markRigidCells
 {
     const equivalentStress& measure = criterion_.measure();
     scalarField& rigid = rigid_.primitiveFieldRef();
+
+    // The Mohr-Coulomb test in the dense cells
+    boolList holds(rigid.size(), false);
     forAll(rigid, celli)
     {
-        rigid[celli] =
-            (
-                alpha[celli] > 0.5
-             && measure.value(tau[celli]) < criterion_.yieldStress(p[celli])
-            ) ? 1 : 0;
+        holds[celli] =
+            alpha[celli] > 0.5
+         && measure.value(tau[celli]) < criterion_.yieldStress(p[celli]);
+        rigid[celli] = holds[celli] ? 1 : 0;
     }
+
+    // Partly filled surface cells (surfaceAlpha < alpha <= 0.5) next to a
+    // cell that holds move with it: the surface layer of a body is part of
+    // the body and is not dragged along by the air
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+    auto surfaceCell = [&](label celli)
+    {
+        return alpha[celli] > surfaceAlpha_ && alpha[celli] <= 0.5;
+    };
+    forAll(nei, facei)
+    {
+        const label o = own[facei], n = nei[facei];
+        if (holds[o] && surfaceCell(n)) rigid[n] = 1;
+        if (holds[n] && surfaceCell(o)) rigid[o] = 1;
+    }
+    boolList neighbourHolds(mesh_.nBoundaryFaces(), false);
+    for (label facei = nInternal; facei < mesh_.nFaces(); ++facei)
+    {
+        neighbourHolds[facei - nInternal] = holds[own[facei]];
+    }
+    syncTools::swapBoundaryFaceList(mesh_, neighbourHolds);
+    forAll(mesh_.boundaryMesh(), patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        if (pp.coupled())
+        {
+            forAll(pp, i)
+            {
+                const label facei = pp.start() + i;
+                if (neighbourHolds[facei - nInternal] && surfaceCell(own[facei]))
+                {
+                    rigid[own[facei]] = 1;
+                }
+            }
+        }
+    }
+
     rigid_.correctBoundaryConditions();
 }
 
@@ -589,6 +631,7 @@ void Foam::rigidRegions::read(const dictionary& dict)
     active_ = dict.get<Switch>("active");
     stress_ = stressSourceNames.getOrDefault("stress", dict, stressSource::strainRate);
     report_ = dict.getOrDefault<Switch>("report", false);
+    surfaceAlpha_ = dict.getOrDefault<scalar>("surfaceAlpha", 0.01);
     const IOobject::writeOption w = active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
     rigid_.writeOpt() = w;
     rigidBody_.writeOpt() = w;

@@ -9,7 +9,10 @@ Description
     motion (Zhu & Bridson 2005; thesis 2.5.2.2-2.5.2.5):
 
     1. a dense cell (alpha > 0.5) is rigid where the equivalent value of its
-       shear stress tau is below the yield stress c + mu max(p, 0);
+       shear stress tau is below the yield stress c + mu max(p, 0); partly
+       filled surface cells (surfaceAlpha < alpha <= 0.5) next to such a
+       cell are rigid with it, so that the air does not drag the surface
+       layer of a body along;
     2. rigid cells joined through faces form bodies R_i: OpenFOAM's
        regionSplit, global across processors;
     3. each body gets the velocity v + w x r that has its linear and angular
@@ -46,6 +49,7 @@ Description
         equivalentStress vonMises;  // vonMises | tresca | rankine
         stress      strainRate;     // strainRate (default) | elastic
         report      false;          // print the bodies each step
+        surfaceAlpha 0.01;          // surface cells joining a body
     }
     \endverbatim
 
@@ -111,6 +115,10 @@ private:
         stressSource stress_;
 
         bool report_;
+
+        //- Partly filled cells above this alpha next to a rigid cell join
+        //  its body
+        scalar surfaceAlpha_;
 
         //- 1 in rigid cells, 0 elsewhere
         volScalarField rigid_;
