@@ -588,3 +588,45 @@ TEST(CrackOutput, InputFieldsAreCarriedThroughTheCut) {
         EXPECT_GE(1.0 - l0 - l1, -1e-12);
     }
 }
+
+// Other shapes: a torus (closed, genus 1) under directional stress and a bumpy open
+// height field under isotropic stress stay clean manifolds; opening flips no triangle.
+TEST(CrackGrowth, CracksOnATorusAndABumpyPatch) {
+    const TriangleMesh torus = contourImplicit(
+        [](const Vec3& p) {
+            const double ring = std::sqrt(p.x() * p.x() + p.y() * p.y()) - 0.6;
+            return std::sqrt(ring * ring + p.z() * p.z()) - 0.25;
+        },
+        Vec3::Constant(-1), Vec3::Constant(1), Eigen::Vector3i(26, 26, 14));
+    const TriangleMesh bumps =
+        heightFieldPatch([](double x, double y) { return 0.2 * std::sin(5 * x + 1) * std::cos(4 * y); }, 0, 1, 40);
+    int shape = 0;
+    for (const TriangleMesh* mesh : {&torus, &bumps}) {
+        double meanEdge = 0.0;
+        for (const auto& t : mesh->triangles) meanEdge += (mesh->points[t[1]] - mesh->points[t[0]]).norm();
+        meanEdge /= double(mesh->triangles.size());
+        CrackParameters p;
+        p.toughness = 0.5 * meanEdge;
+        p.iterations = 80;
+        p.seed = 9;
+        if (shape == 0) {
+            p.stress.type = StressSource::Type::directional;
+            p.stress.direction = Vec3(1, 0.3, 0.4).normalized();
+        }
+        CrackSurface cs(*mesh, p);
+        cs.run();
+        const TriangleMesh closed = cs.cutMesh(), open = crackOutputMesh(cs, {0.1 * meanEdge});
+        const MeshReport report = checkMesh(closed);
+        EXPECT_TRUE(report.isClean()) << "shape " << shape << ": " << describe(report);
+        EXPECT_GT(open.lines.size(), 100u) << "shape " << shape;
+        const EdgeTable edges = buildEdgeTable(closed);
+        for (std::size_t e = 0; e < edges.edges.size(); ++e)
+            if (!edges.isBoundary(int(e))) EXPECT_FALSE(cs.isCrackEdge(edges.edges[e].a, edges.edges[e].b));
+        for (int t = 0; t < cs.triangleCount(); ++t) {
+            ASSERT_TRUE(cs.stress(t).allFinite());
+            EXPECT_GT(triangleNormal(open, t).dot(triangleNormal(closed, t)), 0.0) << "shape " << shape;
+        }
+        EXPECT_NEAR(surfaceArea(closed), surfaceArea(*mesh), 1e-9 * surfaceArea(*mesh));
+        ++shape;
+    }
+}
