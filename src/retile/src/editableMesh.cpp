@@ -13,6 +13,7 @@ EditableMesh::EditableMesh(const TriangleMesh& mesh) : points(mesh.points), poin
 int EditableMesh::addPoint(const Vec3& p) {
     points.push_back(p);
     pointTriangles.emplace_back();
+    pointTriangles.back().reserve(8);
     return int(points.size()) - 1;
 }
 

@@ -84,6 +84,7 @@ Insertion insertPoints(const SurfaceGeometry& g, const std::vector<SurfacePoint>
     EditableMesh& em = out.mesh;
     em.points = mesh.points;
     em.pointTriangles.assign(mesh.points.size(), {});
+    for (auto& list : em.pointTriangles) list.reserve(8);   // one allocation per point, not several
     out.vertexOfPoint.assign(points.size(), -1);
 
     std::vector<std::vector<int>> inside(mesh.triangles.size());

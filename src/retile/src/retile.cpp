@@ -20,9 +20,11 @@ namespace {
 std::string edgeName(int a, int b) { return "(" + std::to_string(a) + " " + std::to_string(b) + ")"; }
 
 // Number of separate fans around point p (1 for a manifold vertex).
-int fanCount(const TriangleMesh& mesh, int p, const std::vector<int>& star) {
+int fanCount(const TriangleMesh& mesh, int p, const std::vector<int>& star, std::vector<int>& ids,
+             std::vector<int>& parent) {
     // Union-find over the other corners of the star triangles, joined by each triangle.
-    std::vector<int> ids, parent;
+    ids.clear();
+    parent.clear();
     auto idOf = [&](int v) {
         const auto it = std::find(ids.begin(), ids.end(), v);
         if (it != ids.end()) return int(it - ids.begin());
@@ -104,9 +106,10 @@ void validate(const TriangleMesh& input, EdgeTable& edges, std::vector<std::vect
         }
     }
     stars = pointTriangles(input);
+    std::vector<int> ids, parent;
     for (int p = 0; p < nPoints; ++p) {
         if (stars[p].empty()) continue;
-        const int fans = fanCount(input, p, stars[p]);
+        const int fans = fanCount(input, p, stars[p], ids, parent);
         if (fans > 1)
             throw RetileError("non-manifold vertex " + std::to_string(p) + ": its triangles form " +
                               std::to_string(fans) + " separate fans");
