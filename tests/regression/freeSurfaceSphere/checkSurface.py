@@ -8,7 +8,7 @@ plain Python geometry; no code shared with the utility).
 
 Always: triangles only, every edge on exactly two triangles traversed in
 opposite directions (closed, oriented 2-manifold), every vertex's triangles
-one fan, no zero-area triangle, no duplicate vertices, one component.
+one fan, no zero-area triangle, no two vertices within 1e-9, one component.
 -sphere: genus 0 (Euler characteristic 2), area within 2 % of 4 pi R^2,
     enclosed volume within 2 % of VOLUME (the alpha integral), normals out
     of the sphere, vertices within one cell of it.
@@ -133,11 +133,14 @@ def checkTopology(points, tris, allowBoundary=False):
             parent[find(on[0])] = find(edges[(b, a)][0])
     components = len({find(i) for i in range(len(tris))})
 
-    seenPoints = {}
-    for i, p in enumerate(points):
-        if p in seenPoints:
-            fail("vertices %d and %d coincide" % (seenPoints[p], i))
-        seenPoints[p] = i
+    # no two vertices closer than 1e-9 (a seam that was not welded)
+    order = sorted(range(len(points)), key=lambda i: points[i][0])
+    for n, i in enumerate(order):
+        for j in order[n + 1:]:
+            if points[j][0] - points[i][0] > 1e-9:
+                break
+            if norm(sub(points[i], points[j])) <= 1e-9:
+                fail("vertices %d and %d coincide (within 1e-9)" % (i, j))
 
     area, volume, smallest = 0.0, 0.0, float("inf")
     for ti, t in enumerate(tris):
