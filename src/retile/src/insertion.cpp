@@ -63,13 +63,12 @@ PointLocation locate(const SurfaceGeometry& g, const SurfacePoint& p, double tol
     for (int i = 0; i < 3; ++i) {
         if (b[i] > tolerance) continue;
         // On the edge opposite corner i, joining corners i+1 and i+2.
-        const int from = tri[(i + 1) % 3], to = tri[(i + 2) % 3];
+        const int from = tri[(i + 1) % 3];
         const int e = g.edges.triangleEdges[p.triangle][(i + 1) % 3];
         const double s = std::clamp(b[(i + 2) % 3] / (b[(i + 1) % 3] + b[(i + 2) % 3]), 0.0, 1.0);
         where.kind = PointLocation::onEdge;
         where.element = e;
         where.parameter = g.edges.edges[e].a == from ? s : 1.0 - s;
-        (void)to;
         return where;
     }
     where.kind = PointLocation::inTriangle;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -115,6 +116,37 @@ TEST(Retile, OpenPatchKeepsItsBoundary) {
         projected += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
     }
     EXPECT_NEAR(projected, 4.0, 1e-9);
+}
+
+TEST(Retile, MarchingCubesSurfaceCutByTheBoxKeepsItsBoundaryLoops) {
+    // A sphere cut by three faces of the box: three circular boundary loops, chi = -1.
+    const TriangleMesh cut = contourImplicit([](const Vec3& p) { return p.norm() - 1.0; }, Vec3(-0.8, -0.8, -0.8),
+                                             Vec3(1.3, 1.3, 1.3), Eigen::Vector3i(40, 40, 40));
+    ASSERT_EQ(topologySummary(cut).boundaryLoops, 3);
+    const RetileResult r = retiled(cut, 1500);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 1500u);
+    expectSameTopology(cut, r.mesh);
+    const double diag = boundingBoxDiagonal(cut);
+    EXPECT_LE(maxVertexDistance(r.mesh, cut), 1e-9 * diag);
+    EXPECT_LT(hausdorffDistance(r.mesh, cut, 20000).hausdorff, 0.01 * diag);
+    EXPECT_GE(angleStatistics(r.mesh).fractionMinimumAtLeast20, 0.90);
+    // Every boundary vertex of the result lies on a boundary edge of the input (on a box face).
+    const EdgeTable in = buildEdgeTable(cut), out = buildEdgeTable(r.mesh);
+    for (std::size_t e = 0; e < out.edges.size(); ++e) {
+        if (!out.isBoundary(int(e))) continue;
+        const Vec3& p = r.mesh.points[out.edges[e].a];
+        double nearest = 1e9;
+        for (std::size_t f = 0; f < in.edges.size(); ++f) {
+            if (!in.isBoundary(int(f))) continue;
+            const Vec3& a = cut.points[in.edges[f].a];
+            const Vec3 ab = cut.points[in.edges[f].b] - a;
+            const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+            nearest = std::min(nearest, (a + s * ab - p).norm());
+        }
+        EXPECT_LE(nearest, 1e-12 * diag);
+        EXPECT_NEAR(std::min({p.x(), p.y(), p.z()}), -0.8, 1e-12);
+    }
 }
 
 TEST(Retile, FixedPointsBecomeVertices) {

@@ -14,9 +14,6 @@
 #include <vector>
 
 namespace crevasse {
-
-class SurfaceDistance;
-
 namespace retile {
 
 // ---------------------------------------------------------------- input surface
