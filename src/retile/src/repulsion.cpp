@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -57,32 +58,52 @@ Vec3 wallForce(const SurfaceGeometry& g, const Walls& walls, const KeyOf& keyOf,
 
 }  // namespace
 
-Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q) {
-    if (q.triangle == t) return q.position;
-    int edge = -1;
-    for (int k = 0; k < 3; ++k)
-        if (g.neighbours[t][k] == q.triangle) edge = k;
-    if (edge < 0) {
-        // The edge q lies farthest beyond (largest signed distance from its line in
-        // t's plane): q is on its outer side, so the rotation does not mirror q.
-        double best = -std::numeric_limits<double>::max();
+namespace {
+
+// What unfolding into one triangle's plane needs, gathered once per point.
+struct UnfoldingFrame {
+    int triangle;
+    std::array<int, 3> neighbours;
+    std::array<Vec3, 3> corner, along, outward;
+
+    UnfoldingFrame(const SurfaceGeometry& g, int t) : triangle(t), neighbours(g.neighbours[t]) {
         for (int k = 0; k < 3; ++k) {
-            const double d = (q.position - g.corner(t, k)).dot(g.edgeOutward[t][k]);
-            if (d > best) {
-                best = d;
-                edge = k;
-            }
+            corner[k] = g.corner(t, k);
+            along[k] = g.edgeDirection[t][k];
+            outward[k] = g.edgeOutward[t][k];
         }
     }
-    // Rotate about the edge line into t's plane, onto the side away from t:
-    // the distance to the edge line and the position along it are kept.
-    const Vec3& a = g.corner(t, edge);
-    const Vec3& along = g.edgeDirection[t][edge];
-    const Vec3& outward = g.edgeOutward[t][edge];
-    const Vec3 rel = q.position - a;
-    const double s = rel.dot(along);
-    const double rho = (rel - s * along).norm();
-    return a + s * along + rho * outward;
+
+    Vec3 unfold(const SurfacePoint& q) const {
+        if (q.triangle == triangle) return q.position;
+        int edge = -1;
+        for (int k = 0; k < 3; ++k)
+            if (neighbours[k] == q.triangle) edge = k;
+        if (edge < 0) {
+            // The edge q lies farthest beyond (largest signed distance from its line in
+            // the plane): q is on its outer side, so the rotation does not mirror q.
+            double best = -std::numeric_limits<double>::max();
+            for (int k = 0; k < 3; ++k) {
+                const double d = (q.position - corner[k]).dot(outward[k]);
+                if (d > best) {
+                    best = d;
+                    edge = k;
+                }
+            }
+        }
+        // Rotate about the edge line into the plane, onto the side away from the triangle:
+        // the distance to the edge line and the position along it are kept.
+        const Vec3 rel = q.position - corner[edge];
+        const double s = rel.dot(along[edge]);
+        const double rho = (rel - s * along[edge]).norm();
+        return corner[edge] + s * along[edge] + rho * outward[edge];
+    }
+};
+
+}  // namespace
+
+Vec3 unfoldIntoPlane(const SurfaceGeometry& g, int t, const SurfacePoint& q) {
+    return UnfoldingFrame(g, t).unfold(q);
 }
 
 SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, const Vec3& move, double margin) {
@@ -231,11 +252,12 @@ void repel(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const st
         for (std::size_t i = 0; i < points.size(); ++i) {
             if (!movable[i]) continue;
             const SurfacePoint& p = points[i];
+            const UnfoldingFrame frame(g, p.triangle);
             Vec3 force = Vec3::Zero();
             for (int slot = rowStart[i]; slot < rowStart[i + 1]; ++slot) {
                 const SurfacePoint& q = points[neighbours[slot]];
                 if ((q.position - p.position).squaredNorm() >= r2) continue;
-                const Vec3 away = p.position - unfoldIntoPlane(g, p.triangle, q);
+                const Vec3 away = p.position - frame.unfold(q);
                 const double d = away.norm();
                 if (d >= radius || d <= 0) continue;
                 force += (radius - d) * away / d;
