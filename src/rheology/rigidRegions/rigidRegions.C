@@ -714,6 +714,8 @@ void Foam::rigidRegions::correct
                 << " mass " << b.mass << " centre " << b.centre
                 << " momentum " << b.momentum
                 << " projected " << b.mass*b.velocity
+                << " angularMomentum " << b.angularMomentum
+                << " projected " << (b.inertia & b.omega)
                 << " velocity " << b.velocity << " omega " << b.omega
                 << " stick " << b.stickFaces << " slip " << b.slipFaces
                 << endl;
