@@ -4,6 +4,7 @@
 #include "crevasse/retile/retile.hpp"
 #include "crevasse/retile/surfaceDistance.hpp"
 #include "crevasse/surface/checks.hpp"
+#include "crevasse/surface/io.hpp"
 #include "crevasse/surface/topology.hpp"
 #include "testSurfaces.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <limits>
 
@@ -269,4 +271,20 @@ TEST(RetileInput, BadInputIsRefused) {
     far.vertices = 100;
     far.fixedPoints = {Vec3(5, 0, 0)};
     EXPECT_THROW(retileSurface(sphere, far), RetileError);
+}
+
+// A free surface from foamFreeSurface (or any surface file): set CREVASSE_RETILE_SURFACE to
+// its path to run this check; skipped otherwise (foamFreeSurface output is not part of the
+// unit tests yet).
+TEST(Retile, SurfaceFileFromTheEnvironment) {
+    const char* path = std::getenv("CREVASSE_RETILE_SURFACE");
+    if (!path || !*path) GTEST_SKIP() << "CREVASSE_RETILE_SURFACE not set (e.g. a foamFreeSurface output)";
+    const TriangleMesh surface = readMesh(path);
+    const RetileResult r = retiled(surface, 2000);
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    expectSameTopology(surface, r.mesh);
+    const double diag = boundingBoxDiagonal(surface);
+    EXPECT_LE(maxVertexDistance(r.mesh, surface), 1e-9 * diag);
+    EXPECT_LT(hausdorffDistance(r.mesh, surface, 20000).hausdorff, 0.01 * diag);
+    EXPECT_EQ(angleStatistics(r.mesh).degenerateTriangles, 0);
 }
