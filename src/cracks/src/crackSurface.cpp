@@ -72,17 +72,28 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     for (const auto& [name, field] : input.triangleData)
         if (field.values.size() == std::size_t(nT) * field.components()) inputFields_.triangleData[name] = field;
 
-    // kappa_avg from the input triangles (3.16), then every operator is clamped to it.
+    // kappa_avg from the input triangles (3.16), then every operator is clamped to it. The
+    // mean is taken over kappa_i capped at clampFactor x their median, so that a few slivers
+    // (raw marching-cubes output has some with kappa ~1e5 x the median) cannot raise the cap;
+    // without such outliers this is the plain mean of eq 3.16.
     frames_.resize(nT);
     ops_.resize(nT);
     relaxElements_.resize(nT);
-    double kappaSum = 0.0;
+    std::vector<double> kappa(nT);
     for (int t = 0; t < nT; ++t) {
         const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
         frames_[t] = makeFrame(p);
-        kappaSum += largestSingularValue(barycentricMatrix(frames_[t].local));
+        kappa[t] = largestSingularValue(barycentricMatrix(frames_[t].local));
     }
-    kappaMax_ = params_.clampFactor > 0.0 ? params_.clampFactor * kappaSum / nT : 0.0;
+    kappaMax_ = 0.0;
+    if (params_.clampFactor > 0.0) {
+        std::vector<double> sorted = kappa;
+        std::nth_element(sorted.begin(), sorted.begin() + nT / 2, sorted.end());
+        const double outlierCap = params_.clampFactor * sorted[nT / 2];
+        double sum = 0.0;
+        for (double k : kappa) sum += std::min(k, outlierCap);
+        kappaMax_ = params_.clampFactor * sum / nT;
+    }
     for (int t = 0; t < nT; ++t) updateElement(t);
 
     sigma_.assign(nT, Vec3::Zero());
@@ -99,7 +110,6 @@ void CrackSurface::validateInput(const TriangleMesh& mesh) const {
     if (mesh.triangles.empty()) throw CrackInputError("broken mesh: it has no triangles");
     for (int v = 0; v < nP; ++v)
         if (!mesh.points[v].allFinite()) throw CrackInputError("broken mesh: " + elementName("point", v) + " is not finite");
-    const double diag = boundingBoxDiagonal(mesh);
     for (int t = 0; t < int(mesh.triangles.size()); ++t) {
         const Triangle& tri = mesh.triangles[t];
         for (int c : tri)
@@ -108,7 +118,10 @@ void CrackSurface::validateInput(const TriangleMesh& mesh) const {
                                       std::to_string(c) + " of " + std::to_string(nP));
         if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
             throw CrackInputError("broken mesh: " + elementName("triangle", t) + " repeats a corner");
-        if (!(triangleArea(mesh, t) > 1e-14 * diag * diag))
+        // Tiny triangles are fine (the clamp is there for them); zero area has no frame.
+        const std::array<Vec3, 3> p{mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
+        const ElementFrame frame = makeFrame(p);
+        if (!(frame.area > 0.0) || !barycentricMatrix(frame.local).allFinite())
             throw CrackInputError("broken mesh: " + elementName("triangle", t) + " is degenerate (zero area)");
     }
     const EdgeTable edges = buildEdgeTable(mesh);

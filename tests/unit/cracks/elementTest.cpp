@@ -193,3 +193,30 @@ TEST(CrackRelaxation, UniformStressRelaxesOnlyAtTheFreeBoundary) {
         EXPECT_LE(energy(), previous * (1 + 1e-12));
     }
 }
+
+// kappa_avg (3.16): on a mesh without outliers c x the plain mean of the largest singular
+// values; a sliver (kappa ~1e4 x the others) does not lift it (outliers are capped at
+// c x median inside the mean).
+TEST(CrackClamp, CapIsEightTimesTheMeanAndIgnoresOutliers) {
+    const TriangleMesh mesh = jitteredGrid(20, 1.0, 0.1, 4, true);  // no kappa above 8 x median
+    double sum = 0.0;
+    for (int t = 0; t < int(mesh.triangles.size()); ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        sum += largestSingularValue(
+            barycentricMatrix(makeFrame({mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]}).local));
+    }
+    CrackParameters p;
+    const CrackSurface plain(mesh, p);
+    EXPECT_NEAR(plain.kappaMax(), 8.0 * sum / double(mesh.triangles.size()), 1e-9 * plain.kappaMax());
+    TriangleMesh withSliver = mesh;
+    const int sliver = insertSliver(withSliver, 100, 1e-6);
+    const CrackSurface clamped(withSliver, p);
+    EXPECT_LT(clamped.kappaMax(), 1.02 * plain.kappaMax());
+    EXPECT_LE(largestSingularValue([&] {
+                  Mat3 beta;
+                  beta.leftCols<2>() = clamped.elementOperator(sliver).gradients;
+                  beta.col(2).setConstant(1.0 / 3.0);
+                  return beta;
+              }()),
+              clamped.kappaMax() * (1 + 1e-9));
+}

@@ -28,6 +28,9 @@
 //
 // Stability (3.16, 3.17): kappa_avg = clampFactor x mean of the largest singular values of
 // the input triangles' beta; every beta (input and split children) is capped at kappa_avg.
+// In the mean each kappa_i is first capped at clampFactor x the median, so that the few
+// slivers of a raw marching-cubes mesh (kappa up to 1e5 x the median) cannot lift the cap;
+// on meshes without such outliers it is the plain mean.
 //
 // Randomness: only the per-node toughness variation tau_i = tau (1 + v (2u - 1)), drawn
 // with mt19937_64(seed) for the input nodes in order and then for each inserted node; it
