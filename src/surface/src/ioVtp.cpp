@@ -16,6 +16,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -118,6 +119,28 @@ bool allNaN(const std::vector<double>& values) {
     return !values.empty();
 }
 
+// VTK 9.1's XML reader dereferences the piece's PointData element in its error message
+// for a bad cell data array, and crashes if the piece has none. Give every piece that has
+// CellData but no PointData an empty PointData element (in the XML part only: appended
+// data offsets count from the start of the appended block, so they are unaffected).
+std::string withPointDataForEveryPiece(const std::string& bytes) {
+    const std::size_t xmlEnd = std::min(bytes.size(), bytes.find("<AppendedData"));
+    std::string out;
+    out.reserve(bytes.size() + 64);
+    std::size_t copied = 0, pieceStart = 0;
+    for (std::size_t at = bytes.find('<'); at < xmlEnd; at = bytes.find('<', at + 1)) {
+        if (bytes.compare(at, 6, "<Piece") == 0) pieceStart = at;
+        if (bytes.compare(at, 9, "<CellData") != 0) continue;
+        const std::size_t pointData = bytes.find("<PointData", pieceStart);
+        if (pointData != std::string::npos && pointData < at) continue;
+        out.append(bytes, copied, at - copied);
+        out += "<PointData></PointData>";
+        copied = at;
+    }
+    out.append(bytes, copied, std::string::npos);
+    return out;
+}
+
 }  // namespace
 
 TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
@@ -125,7 +148,8 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
     auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     capture.watch(reader);
     reader->ReadFromInputStringOn();
-    reader->SetInputString(bytes);
+    const std::string guarded = withPointDataForEveryPiece(bytes);
+    reader->SetInputString(guarded);
     reader->Update();
     const std::string error = capture.firstError();
     if (!error.empty() || reader->GetErrorCode() != 0) fail(name, "VTK XML PolyData: " + (error.empty() ? "read failed" : error));

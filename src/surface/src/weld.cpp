@@ -29,11 +29,19 @@ std::uint64_t bitsOf(double v) {
     return b;
 }
 
-// Grid cells of size tolerance (cell indices kept as doubles: no overflow for any coordinate).
-CellKey cellOf(const Vec3& p, double tolerance, const Vec3& offset = Vec3::Zero()) {
+// Grid cells of size 2 x tolerance, so that the ball of radius tolerance around a point
+// meets at most 2 cells per axis (8 lookups instead of 27). Cell indices are kept as
+// doubles: no overflow for any coordinate. Tolerance 0: the cell is the exact position.
+CellKey cellKey(const double index[3]) {
     CellKey key;
-    for (int d = 0; d < 3; ++d) key[d] = bitsOf(tolerance > 0 ? std::floor(p[d] / tolerance) + offset[d] : p[d]);
+    for (int d = 0; d < 3; ++d) key[std::size_t(d)] = bitsOf(index[d]);
     return key;
+}
+
+CellKey cellOf(const Vec3& p, double tolerance) {
+    double index[3];
+    for (int d = 0; d < 3; ++d) index[d] = tolerance > 0 ? std::floor(p[d] / (2 * tolerance)) : p[d];
+    return cellKey(index);
 }
 
 template <typename Cell>
@@ -72,20 +80,43 @@ TriangleMesh weldPoints(const TriangleMesh& mesh, double tolerance, std::vector<
         }
         int best = -1;
         double bestDistance2 = 0;
-        const int reach = tolerance > 0 ? 1 : 0;
-        for (int dz = -reach; dz <= reach; ++dz)
-            for (int dy = -reach; dy <= reach; ++dy)
-                for (int dx = -reach; dx <= reach; ++dx) {
-                    const auto it = keptInCell.find(cellOf(p, tolerance, Vec3(dx, dy, dz)));
-                    if (it == keptInCell.end()) continue;
-                    for (int k : it->second) {
-                        const double d2 = (mesh.points[std::size_t(keptFrom[std::size_t(k)])] - p).squaredNorm();
-                        if (d2 <= tolerance2 && (best < 0 || d2 < bestDistance2 || (d2 == bestDistance2 && k < best))) {
-                            best = k;
-                            bestDistance2 = d2;
-                        }
-                    }
+        auto consider = [&](const CellKey& key) {
+            const auto it = keptInCell.find(key);
+            if (it == keptInCell.end()) return;
+            for (int k : it->second) {
+                const double d2 = (mesh.points[std::size_t(keptFrom[std::size_t(k)])] - p).squaredNorm();
+                if (d2 <= tolerance2 && (best < 0 || d2 < bestDistance2 || (d2 == bestDistance2 && k < best))) {
+                    best = k;
+                    bestDistance2 = d2;
                 }
+            }
+        };
+        if (tolerance > 0) {
+            // Per axis the cells from floor((x - tol) / 2 tol) to floor((x + tol) / 2 tol): two,
+            // rarely three with rounding; a step of +1 that no longer changes a huge index stops.
+            double candidates[3][3];
+            int count[3];
+            for (int d = 0; d < 3; ++d) {
+                const double first = std::floor((p[d] - tolerance) / (2 * tolerance));
+                const double last = std::floor((p[d] + tolerance) / (2 * tolerance));
+                count[d] = 0;
+                for (double v = first; v <= last && count[d] < 3; v += 1) {
+                    if (count[d] > 0 && v == candidates[d][count[d] - 1]) break;
+                    candidates[d][count[d]++] = v;
+                }
+            }
+            double index[3];
+            for (int k = 0; k < count[2]; ++k)
+                for (int j = 0; j < count[1]; ++j)
+                    for (int i = 0; i < count[0]; ++i) {
+                        index[0] = candidates[0][i];
+                        index[1] = candidates[1][j];
+                        index[2] = candidates[2][k];
+                        consider(cellKey(index));
+                    }
+        } else {
+            consider(cellOf(p, 0));
+        }
         if (best < 0) {
             best = int(keptFrom.size());
             keptFrom.push_back(int(i));

@@ -52,8 +52,13 @@ if(CREVASSE_FUZZ AND EXISTS ${fuzzSourceDir}/fuzzMeshReader.cpp)
             string(TOLOWER ${format} lower)
             set(extraFlags)
             set(runs 20000)
+            set(runFlags "")
             if(format STREQUAL "Vtp")
+                # VTK's XML reader leaks a few small objects on malformed files (inside VTK, e.g.
+                # on empty input): leak detection off for this target. VTK parsing is slower: fewer runs.
                 set(extraFlags ${vtkFlags})
+                set(runs 5000)
+                set(runFlags -detect_leaks=0)
             endif()
             set(sources ${fuzzSourceDir}/fuzzMeshReader.cpp ${surfaceSourceDir}/src/io${format}.cpp)
             foreach(s ${commonSources})
@@ -73,14 +78,13 @@ if(CREVASSE_FUZZ AND EXISTS ${fuzzSourceDir}/fuzzMeshReader.cpp)
                 COMMENT "Building libFuzzer target fuzz${format}Reader"
                 VERBATIM)
             list(APPEND fuzzers ${binary})
-            # VTK 9.1's own XML reader crashes on some malformed files (example in
-            # tests/fuzz/vtkKnownCrashes): the .vtp target is built for manual runs only.
-            if(NOT format STREQUAL "Vtp")
-                add_test(NAME surfaceFuzz.${lower}Reader
-                         COMMAND ${CMAKE_COMMAND} -DFUZZER=${binary} -DSEEDS=${fuzzSourceDir}/corpus/${lower}
-                                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${lower} -DDICT=${fuzzSourceDir}/${lower}.dict
-                                 -DRUNS=${runs} -P ${fuzzSourceDir}/runFuzzer.cmake)
-                set_tests_properties(surfaceFuzz.${lower}Reader PROPERTIES TIMEOUT 600 LABELS fuzz)
+            add_test(NAME surfaceFuzz.${lower}Reader
+                     COMMAND ${CMAKE_COMMAND} -DFUZZER=${binary} -DSEEDS=${fuzzSourceDir}/corpus/${lower}
+                             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${lower} -DDICT=${fuzzSourceDir}/${lower}.dict
+                             -DRUNS=${runs} -DEXTRA=${runFlags} -P ${fuzzSourceDir}/runFuzzer.cmake)
+            set_tests_properties(surfaceFuzz.${lower}Reader PROPERTIES TIMEOUT 600 LABELS fuzz)
+            if(format STREQUAL "Vtp")
+                set_tests_properties(surfaceFuzz.${lower}Reader PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
             endif()
         endforeach()
         add_custom_target(surfaceFuzzers ALL DEPENDS ${fuzzers})

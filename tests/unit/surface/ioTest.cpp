@@ -380,3 +380,9 @@ TEST(MeshIO, VtpPolygonsStripsPolylinesAndFullTensors) {
     EXPECT_EQ(full.kind, FieldKind::symmTensor);
     EXPECT_EQ(std::vector<double>(full.values.begin(), full.values.begin() + 6), expected);
 }
+
+TEST(MeshIO, VtpBadCellArrayWithoutPointDataIsAnErrorNotACrash) {
+    // VTK 9.1 alone segfaults on this file (found by fuzzing); readMesh reports it.
+    expectFailureMentions(std::string(CREVASSE_SOURCE_DIR) + "/tests/fuzz/corpus/vtp/badCellArrayNoPointData.vtp",
+                          {"badCellArrayNoPointData.vtp", "VTK XML PolyData"});
+}

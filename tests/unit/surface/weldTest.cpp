@@ -105,3 +105,13 @@ TEST(WeldPoints, NearestKeptPointWinsAndNoChaining) {
     EXPECT_EQ(map, (std::vector<int>{0, 0, 1, 1, 2, 3}));
     EXPECT_THROW(weldPoints(m, -1), std::invalid_argument);
 }
+
+TEST(WeldPoints, HugeCoordinatesAndTinyToleranceTerminate) {
+    TriangleMesh m;
+    m.points = {Vec3(1e300, -1e300, 3), Vec3(1e300, -1e300, 3), Vec3(5e-324, 0, 0), Vec3(0, 0, 0)};
+    std::vector<int> map;
+    weldPoints(m, 1e-300, &map);
+    EXPECT_EQ(map, (std::vector<int>{0, 0, 1, 1}));
+    weldPoints(m, 1e300, &map);
+    EXPECT_EQ(map[2], map[3]);
+}

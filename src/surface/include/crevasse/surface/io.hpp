@@ -28,6 +28,8 @@
 //         dropped. Reading also accepts polygons (fan-triangulated), triangle strips,
 //         polylines (split into segments), any numeric array type and 9-component tensors
 //         (stored as their symmetric part); vertex cells and arrays of other sizes are ignored.
+//         (VTK 9.1 crashes on a bad cell data array in a piece without PointData; such
+//         pieces get an empty PointData element before VTK parses them.)
 //
 // Errors throw MeshIOError with a message "<file>: line N: <what>" (text formats) or
 // "<file>: byte offset N: <what>" (binary), for missing files, unknown extensions,

@@ -1,0 +1,2 @@
+add_executable(surfaceBench surfaceBench.cpp)
+target_link_libraries(surfaceBench PRIVATE crevasseSurface)
