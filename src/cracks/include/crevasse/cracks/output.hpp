@@ -17,6 +17,8 @@
 // openWidth / 2 along the mean in-plane normal of its crack edges into its own side; tips
 // stay, so cracks open as wedges. Where a narrow triangle at the crack would keep less than
 // a fifth of its area, the moves of its corners are halved (repeatedly): no triangle flips.
+// The line cells then run along one side of the gap (the first copies); crackDistance is
+// computed before opening (0 on both sides).
 //
 // Crack set file (text, one record per line, '#' starts a comment line):
 //   crevasseCrackSet 1
