@@ -8,8 +8,9 @@ PROBES_U is the probes output of U at the N cell centres of the block
 y = 0 and free at y = H is sin(pi y / 2H); its amplitude
 a(t) = 2/N sum_i u_x(y_i) sin(pi y_i / 2H) oscillates as cos(2 pi t / T) with
 T = 4 H / c, c = sqrt(G/rho), G = k_em/2 (docs/elasticity.md).
-Prints the measured period, the analytic one, and the amplitude after two
-periods relative to the start.
+Prints the measured period, the analytic one, the amplitude after two
+periods relative to the start, and the largest amplitude of the odd-even
+(checkerboard) mode sum_i (-1)^i u_i / N relative to the initial velocity.
 """
 import math
 import re
@@ -19,6 +20,7 @@ import sys
 def main():
     path, H, modulus, rho = sys.argv[1], *map(float, sys.argv[2:5])
     ys, times, amps = [], [], []
+    oddEven, u0 = 0.0, None
     for line in open(path):
         if line.startswith("#"):
             m = re.match(r"#\s+Probe\s+\d+\s+\(([^)]*)\)", line)
@@ -31,6 +33,10 @@ def main():
         vecs = re.findall(r"\(([^)]*)\)", parts[1])
         ux = [float(v.split()[0]) for v in vecs]
         n = len(ux)
+        if u0 is None:
+            u0 = max(abs(u) for u in ux)
+        # amplitude of the odd-even (checkerboard) mode of the profile
+        oddEven = max(oddEven, abs(sum((-1)**i*u for i, u in enumerate(ux)))/n)
         a = 2.0/n*sum(u*math.sin(math.pi*y/(2*H)) for u, y in zip(ux, ys))
         times.append(float(parts[0]))
         amps.append(a)
@@ -56,7 +62,8 @@ def main():
           f"error {abs(Tm - T)/T*100:.3f} %")
     print(f"amplitude start {a0:.6g} after two periods {a2:.6g} "
           f"decay {(1 - a2/a0)*100:.3f} %")
-    print(f"RESULT {abs(Tm - T)/T:.6g} {1 - a2/a0:.6g}")
+    print(f"odd-even mode: largest amplitude {oddEven/u0:.4g} of the initial velocity")
+    print(f"RESULT {abs(Tm - T)/T:.6g} {1 - a2/a0:.6g} {oddEven/u0:.6g}")
 
 
 main()
