@@ -58,9 +58,14 @@ int flipForQuality(EditableMesh& mesh, const SurfaceGeometry& g, const std::vect
                 const double before = std::min(smallestAngle(pa, pb, pc), smallestAngle(pb, pa, pd));
                 const double after = std::min(smallestAngle(pa, pd, pc), smallestAngle(pd, pb, pc));
                 if (after <= before + 1e-9) continue;
-                const Vec3 oldNormal = (unitNormal(pa, pb, pc) + unitNormal(pb, pa, pd)).normalized();
-                if (unitNormal(pa, pd, pc).dot(oldNormal) < minCos || unitNormal(pd, pb, pc).dot(oldNormal) < minCos)
-                    continue;
+                // The new pair must not fold: as flat as the old pair or within 25 degrees,
+                // and facing the old pair's side. (Comparing with the old normals alone would
+                // keep a sliver standing across the surface, e.g. an ear of three boundary points.)
+                const Vec3 n1 = unitNormal(pa, pb, pc), n2 = unitNormal(pb, pa, pd);
+                const Vec3 n3 = unitNormal(pa, pd, pc), n4 = unitNormal(pd, pb, pc);
+                const double flatness = n3.dot(n4);
+                if (flatness < std::min(minCos, n1.dot(n2))) continue;
+                if (n3.dot(n1 + n2) <= 0 || n4.dot(n1 + n2) <= 0) continue;
                 if (surfaceDistance(c, 0.5 * (pc + pd), 0.5 * (pc - pd).norm() * (1 + 1e-9) + tolerance) > tolerance)
                     continue;
                 mesh.removeTriangle(t);

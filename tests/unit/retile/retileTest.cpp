@@ -151,6 +151,25 @@ TEST(Retile, MarchingCubesSurfaceCutByTheBoxKeepsItsBoundaryLoops) {
     }
 }
 
+TEST(Retile, NarrowBandDoesNotFold) {
+    // A cylinder band only about two vertex spacings high (like the free surface of a
+    // one-cell-thick 2D case): two boundary loops close together, chi = 0.
+    const TriangleMesh band = contourImplicit([](const Vec3& p) { return std::hypot(p.x(), p.y()) - 1.0; },
+                                              Vec3(-1.2, -1.2, 0.0), Vec3(1.2, 1.2, 0.07), Eigen::Vector3i(96, 96, 3));
+    ASSERT_EQ(topologySummary(band).boundaryLoops, 2);
+    const RetileResult r = retiled(band, 450);   // most of them on the two boundary loops
+    EXPECT_EQ(r.remainingOldVertices, 0);
+    EXPECT_EQ(r.mesh.points.size(), 450u);
+    EXPECT_GT(r.freeCandidates, 20);
+    expectSameTopology(band, r.mesh);
+    EXPECT_LT(largestDihedralTurn(r.mesh), 30.0);   // no sliver standing across the band
+    EXPECT_GT(angleStatistics(r.mesh).smallestAngle, 10.0);
+    const AngleStatistics angles = angleStatistics(r.mesh);
+    EXPECT_EQ(angles.degenerateTriangles, 0);
+    EXPECT_GE(angles.fractionMinimumAtLeast20, 0.90);
+    EXPECT_LT(hausdorffDistance(r.mesh, band, 20000).hausdorff, 0.01 * boundingBoxDiagonal(band));
+}
+
 TEST(Retile, FixedPointsBecomeVertices) {
     const TriangleMesh sphere = test::unitSphere(30);
     RetileOptions options;

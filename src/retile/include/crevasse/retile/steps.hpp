@@ -193,7 +193,8 @@ bool removeVertex(EditableMesh& mesh, int v);
 
 // Flips interior edges while that raises the smaller minimum angle of the two
 // triangles, the new edge's midpoint stays within `tolerance` of the surface, and the
-// new triangles' normals stay within ~25 degrees of the old ones. Points never move.
+// new pair does not fold (its normals differ by at most 25 degrees, or by no more than
+// the old pair's, and face the old pair's side). Points never move.
 // Makes (a, b) an edge if a and b are the far corners of two triangles sharing an edge,
 // by flipping that edge (only if both new triangles face the way the old pair did).
 // Returns true if (a, b) is an edge afterwards.
