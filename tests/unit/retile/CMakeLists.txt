@@ -4,6 +4,7 @@ add_executable(retileTests
     qualityTest.cpp
 )
 target_link_libraries(retileTests PRIVATE crevasseRetile crevasseSurface GTest::gtest_main)
+target_compile_definitions(retileTests PRIVATE CREVASSE_RETILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(retileTests DISCOVERY_TIMEOUT 60)
 
 if(TARGET retileSurface AND TARGET surfaceQuality)

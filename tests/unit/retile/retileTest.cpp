@@ -292,6 +292,24 @@ TEST(RetileInput, BadInputIsRefused) {
     EXPECT_THROW(retileSurface(sphere, far), RetileError);
 }
 
+TEST(Retile, FoamFreeSurfaceStrip) {
+    const TriangleMesh surface = readMesh(std::string(CREVASSE_RETILE_TEST_DATA) + "/columnCollapseFreeSurface.vtp");
+    ASSERT_EQ(topologySummary(surface).boundaryLoops, 1);
+    for (int n : {300, 1000}) {
+        const RetileResult r = retiled(surface, n);
+        EXPECT_EQ(r.remainingOldVertices, 0);
+        EXPECT_EQ(int(r.mesh.points.size()), n);
+        expectSameTopology(surface, r.mesh);
+        const double diag = boundingBoxDiagonal(surface);
+        EXPECT_LE(maxVertexDistance(r.mesh, surface), 1e-9 * diag);
+        EXPECT_LT(hausdorffDistance(r.mesh, surface, 20000).hausdorff, 0.01 * diag);
+        const AngleStatistics angles = angleStatistics(r.mesh);
+        EXPECT_EQ(angles.degenerateTriangles, 0);
+        EXPECT_GE(angles.fractionMinimumAtLeast20, 0.90);
+        EXPECT_LT(largestDihedralTurn(r.mesh), 30.0);
+    }
+}
+
 // A free surface from foamFreeSurface (or any surface file): set CREVASSE_RETILE_SURFACE to
 // its path to run this check; skipped otherwise (foamFreeSurface output is not part of the
 // unit tests yet).
