@@ -95,11 +95,11 @@ int main(int argc, char** argv) {
 
     const auto a = qualityRows(retiled.mesh, &input);
     const auto b = qualityRows(remeshed, &input);
-    std::printf("\n%-36s %18s %18s\n", "", "retileSurface", "CGAL isotropic");
-    std::printf("%-36s %18.3f %18.3f\n", "time, wall [s]", retileTime, isotropicTime);
-    std::printf("%-36s %18.3f %18.3f\n", "time, cpu [s]", retileCpu, isotropicCpu);
+    std::printf("\n%-38s %24s %24s\n", "", "retileSurface", "CGAL isotropic");
+    std::printf("%-38s %24.3f %24.3f\n", "time, wall [s]", retileTime, isotropicTime);
+    std::printf("%-38s %24.3f %24.3f\n", "time, cpu [s]", retileCpu, isotropicCpu);
     for (std::size_t i = 0; i < a.size(); ++i)
-        std::printf("%-36s %18s %18s\n", a[i].first.c_str(), a[i].second.c_str(), b[i].second.c_str());
+        std::printf("%-38s %24s %24s\n", a[i].first.c_str(), a[i].second.c_str(), b[i].second.c_str());
     std::printf("\nretileSurface: repulsion %d steps, damping %.2f, seed %llu; %d edge flips; %d old vertices left\n",
                 options.repulsionSteps, options.damping, (unsigned long long)options.seed, retiled.flips,
                 retiled.remainingOldVertices);
