@@ -893,20 +893,7 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
                     }
         if (!found) ++missing;
     }
-    std::vector<int> touched;
-    for (int v : endpoints) separateVertex(v, touched);
-    // Edges still between two triangles could not be opened.
-    std::vector<EdgeKey> interior;
-    for (const auto& [key, id] : crackEdges_)
-        if (edgeTriangleCount(key.a, key.b) >= 2) interior.push_back(key);
-    std::sort(interior.begin(), interior.end());
-    std::set<std::pair<int, int>> lostPairs;
-    for (const EdgeKey& key : interior) {
-        crackEdges_.erase(key);
-        int a = origin_[key.a], b = origin_[key.b];
-        lostPairs.insert({std::min(a, b), std::max(a, b)});
-    }
-    missing += int(lostPairs.size());
+    missing += openMarkedEdges(endpoints);
     for (const CrackSet::Tip& tip : cracks.tips) {
         if (tip.point < 0 || tip.point >= int(matches.size())) continue;
         for (int v : matches[tip.point]) {
@@ -918,6 +905,46 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
     }
     version_.resize(points_.size(), 0);
     return missing;
+}
+
+int CrackSurface::openMarkedEdges(const std::set<int>& endpoints) {
+    std::vector<int> touched;
+    for (int v : endpoints) separateVertex(v, touched);
+    // Edges still between two triangles could not be opened.
+    std::vector<EdgeKey> interior;
+    for (const auto& [key, id] : crackEdges_)
+        if (edgeTriangleCount(key.a, key.b) >= 2) interior.push_back(key);
+    std::sort(interior.begin(), interior.end());
+    std::set<std::pair<int, int>> lostPairs;
+    for (const EdgeKey& key : interior) {
+        crackEdges_.erase(key);
+        const int a = origin_[key.a], b = origin_[key.b];
+        lostPairs.insert({std::min(a, b), std::max(a, b)});
+    }
+    version_.resize(points_.size(), 0);
+    return int(lostPairs.size());
+}
+
+int CrackSurface::applyCrackEdges(const std::vector<CrackEdge>& edges) {
+    std::map<int, int> idMap;  // given crack id -> raw id here
+    int missing = 0;
+    std::set<int> endpoints;
+    for (const CrackEdge& e : edges) {
+        const bool valid = e.a >= 0 && e.b >= 0 && e.a < pointCount() && e.b < pointCount() && e.a != e.b;
+        if (!valid || edgeTriangleCount(e.a, e.b) == 0) {
+            ++missing;
+            continue;
+        }
+        auto it = idMap.find(e.crackId);
+        if (it == idMap.end()) {
+            crackParent_.push_back(int(crackParent_.size()));
+            it = idMap.emplace(e.crackId, int(crackParent_.size()) - 1).first;
+        }
+        crackEdges_[EdgeKey(e.a, e.b)] = it->second;
+        endpoints.insert(e.a);
+        endpoints.insert(e.b);
+    }
+    return missing + openMarkedEdges(endpoints);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -262,6 +262,21 @@ TEST(CrackSets, RoundTripAndReopenOnTheWeldedMesh) {
     EXPECT_EQ(checkMesh(reopened.cutMesh()).boundaryLoops.size(), checkMesh(cut).boundaryLoops.size());
     EXPECT_EQ(formatCrackSet(reopened.crackSet()), text);
 
+    // The same by vertex pairs of the welded mesh (what a tracker that restored the edges has).
+    std::map<std::array<double, 3>, int> vertexAt;
+    for (int v = 0; v < int(welded.points.size()); ++v)
+        vertexAt[{welded.points[v].x(), welded.points[v].y(), welded.points[v].z()}] = v;
+    std::vector<CrackSurface::CrackEdge> byVertex;
+    for (const auto& e : set.edges) {
+        const Vec3 a = set.points[e.a], b = set.points[e.b];
+        byVertex.push_back({vertexAt.at({a.x(), a.y(), a.z()}), vertexAt.at({b.x(), b.y(), b.z()}), e.crackId});
+    }
+    byVertex.push_back({0, 0, 1});  // not an edge
+    CrackSurface direct(welded, isotropic(0));
+    EXPECT_EQ(direct.applyCrackEdges(byVertex), 1);
+    EXPECT_EQ(direct.pointCount(), cs.pointCount());
+    EXPECT_EQ(direct.crackEdges().size(), cs.crackEdges().size());
+
     // Edges that the mesh does not have (lost by a re-tiling, say) are counted, not cut.
     CrackSet withLost = set;
     withLost.points.push_back(Vec3(0.5, 0.5, 0.25));  // no mesh vertex there

@@ -45,6 +45,7 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -90,6 +91,10 @@ public:
     // found in the mesh or could not be opened (a crack of one edge with no split node).
     int applyCrackSet(const CrackSet& cracks, double tolerance = -1.0);
     CrackSet crackSet() const;
+    // The same with crack edges given directly as pairs of this mesh's vertices (e.g. the
+    // restored edges of a re-tiled frame); returns the number not found or not openable.
+    struct CrackEdge { int a, b, crackId; };
+    int applyCrackEdges(const std::vector<CrackEdge>& edges);
 
     // Inspection (tests, output).
     int pointCount() const { return int(points_.size()); }
@@ -106,7 +111,6 @@ public:
     double kappaMax() const { return kappaMax_; }
     bool isCrackEdge(int a, int b) const { return crackEdges_.count(EdgeKey(a, b)) > 0; }
     // Crack edges by current vertex ids with their (merged, renumbered) crack id, sorted.
-    struct CrackEdge { int a, b, crackId; };
     std::vector<CrackEdge> crackEdges() const;
     int crackCount() const;
     std::vector<int> tipVertices() const;
@@ -162,6 +166,7 @@ private:
     int findOrNewCrackId(int v);
     int crackRoot(int id) const;
     std::map<int, int> crackNumbers() const;  // crack root -> output crack id
+    int openMarkedEdges(const std::set<int>& endpoints);  // separate; returns edges left interior
     void mergeCracks(int a, int b);
 
     CrackParameters params_;
