@@ -33,9 +33,16 @@ Description
     -# E = 0 where the dense phase is absent (alpha < 1e-3).
 
     The stress of the dense phase is alpha k_em E ("sigmaE", written with
-    E). The momentum equation gets fvc::div(alpha k_em E) of the strain of
-    the previous step (explicit), optionally stabilised by "both-sides
-    diffusion" (an implicit Laplacian minus the same explicit one).
+    E; stress()). The momentum equation gets the divergence of the stress of
+    the previous step's strain (explicit) as a face sum with face stress
+    min(alpha_P, alpha_N) k_em E_f: no elastic traction across a face to
+    air, so the free surface is traction-free and the air feels no elastic
+    force. Stabilised by default by "both-sides diffusion": the compact
+    implicit Laplacian of U minus the wide explicit one, coefficient
+    k_em dt/2 (bothSidesDiffusion, default true). See docs/elasticity.md.
+
+    The case needs the scheme div(phi,E) in fvSchemes and a solver for E in
+    fvSolution.
 
     Time step: the elastic Courant number
         Co_e = 0.5 c_e dt sum_faces|S_f| / V,   c_e = sqrt(alpha k_em / rho)
