@@ -20,7 +20,3 @@ target_link_libraries(crevasseSurface
     PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_options(crevasseSurface PRIVATE -Wall -Wextra)
 
-# The benchmark lives in bench/surface; add it from here while bench/ has no CMakeLists of its own.
-if(EXISTS ${CMAKE_SOURCE_DIR}/bench/surface/CMakeLists.txt AND NOT EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
-    add_subdirectory(${CMAKE_SOURCE_DIR}/bench/surface ${CMAKE_BINARY_DIR}/bench/surface)
-endif()

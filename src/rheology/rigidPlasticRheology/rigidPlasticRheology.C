@@ -248,8 +248,10 @@ Foam::rigidPlasticRheology::shearStress() const
 
     if (elasticity_->active())
     {
-        // alpha k_em E: divided by alpha again below, so use E itself
-        return elasticity_->modulus()*mesh_.lookupObject<volSymmTensorField>("E");
+        // k_em E: weighted by alpha below
+        return
+            dimensionedScalar("kEm", dimPressure, elasticity_->modulus())
+           *mesh_.lookupObject<volSymmTensorField>("E");
     }
     if (friction_->active())
     {

@@ -41,6 +41,8 @@ struct sumBodyOp
         a.stickFaces += b.stickFaces;
         a.slipArea += b.slipArea;
         a.frictionForce += b.frictionForce;
+        a.contactArea += b.contactArea;
+        a.frictionArea += b.frictionArea;
         a.slipFaces += b.slipFaces;
     }
 };
@@ -54,8 +56,8 @@ void reduceBodies(Foam::List<Foam::rigidRegions::body>& bodies)
     {
         return;
     }
-    // Pack into a scalar list: 1 + 3 + 3 + 3 + 6 + 1 + 1 + 3 + 1 + 1 = 23
-    const label n = 23;
+    // Pack into a scalar list: 1 + 3 + 3 + 3 + 6 + 1 + 1 + 3 + 1 + 1 + 1 + 1
+    const label n = 25;
     scalarList buf(n*bodies.size(), Zero);
     forAll(bodies, bi)
     {
@@ -71,6 +73,8 @@ void reduceBodies(Foam::List<Foam::rigidRegions::body>& bodies)
         q[k++] = b.stickFaces;
         for (direction d = 0; d < 3; ++d) q[k++] = b.slipArea[d];
         q[k++] = b.frictionForce;
+        q[k++] = b.contactArea;
+        q[k++] = b.frictionArea;
         q[k++] = b.slipFaces;
     }
     Pstream::listCombineGather(buf, plusEqOp<scalar>());
@@ -89,6 +93,8 @@ void reduceBodies(Foam::List<Foam::rigidRegions::body>& bodies)
         b.stickFaces = label(q[k++] + 0.5);
         for (direction d = 0; d < 3; ++d) b.slipArea[d] = q[k++];
         b.frictionForce = q[k++];
+        b.contactArea = q[k++];
+        b.frictionArea = q[k++];
         b.slipFaces = label(q[k++] + 0.5);
     }
 }
@@ -389,16 +395,14 @@ void Foam::rigidRegions::sumBodies
             {
                 continue;
             }
-            if (coulombPtr)
+            if (coulombPtr || slipping)
             {
+                const scalar muW =
+                    coulombPtr ? coulombPtr->frictionCoefficient() : 0;
                 local[bi].slipArea += Sf[i];
-                local[bi].frictionForce +=
-                    coulombPtr->frictionCoefficient()*max(pp[i], scalar(0))*mag(Sf[i]);
-                local[bi].slipFaces += 1;
-            }
-            else if (slipping)
-            {
-                local[bi].slipArea += Sf[i];
+                local[bi].frictionForce += muW*max(pp[i], scalar(0))*mag(Sf[i]);
+                local[bi].contactArea += mag(Sf[i]);
+                local[bi].frictionArea += muW*mag(Sf[i]);
                 local[bi].slipFaces += 1;
             }
             else
@@ -417,6 +421,8 @@ void Foam::rigidRegions::sumBodies
         b.stickFaces = local[bi].stickFaces;
         b.slipArea = local[bi].slipArea;
         b.frictionForce = local[bi].frictionForce;
+        b.contactArea = local[bi].contactArea;
+        b.frictionArea = local[bi].frictionArea;
         b.slipFaces = local[bi].slipFaces;
     }
 }
@@ -461,15 +467,17 @@ void Foam::rigidRegions::solveBodies()
             if (magArea > VSMALL)
             {
                 const vector n(b.slipArea/magArea);     // out of the domain
-                const scalar vn = b.velocity & n;
-                if (vn > 0)
-                {
-                    b.velocity -= vn*n;
-                }
-                // Coulomb friction on the tangential velocity
+                const scalar vn = max(b.velocity & n, scalar(0));
+                b.velocity -= vn*n;
+
+                // Coulomb friction on the tangential velocity, from the
+                // normal impulse: pressure, and the momentum into the wall
+                const scalar meanMu =
+                    b.frictionArea/max(b.contactArea, VSMALL);
                 const vector vt(b.velocity - (b.velocity & n)*n);
                 const scalar magVt = mag(vt);
-                const scalar dv = deltaT*b.frictionForce/max(b.mass, VSMALL);
+                const scalar dv =
+                    deltaT*b.frictionForce/max(b.mass, VSMALL) + meanMu*vn;
                 if (magVt > VSMALL)
                 {
                     b.velocity -= min(dv, magVt)*vt/magVt;
@@ -718,6 +726,7 @@ void Foam::rigidRegions::correct
                 << " projected " << (b.inertia & b.omega)
                 << " velocity " << b.velocity << " omega " << b.omega
                 << " stick " << b.stickFaces << " slip " << b.slipFaces
+                << " friction " << b.frictionForce
                 << endl;
         }
     }

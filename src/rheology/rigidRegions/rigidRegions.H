@@ -29,9 +29,12 @@ Description
       on a rough floor;
     - a body touching only slip or coulombFriction walls does not turn
       (w = 0), loses the part of its velocity into the wall (along the mean
-      contact normal), and its tangential velocity is reduced by Coulomb
-      friction, |dv| = dt sum(mu_w max(p, 0) |S_f|)/M, down to zero
-      (mu_w = 0 for slip).
+      contact normal n), and Coulomb friction reduces its tangential
+      velocity by the friction of the normal impulse the wall gives it,
+      the pressure on the contact faces over the step plus the momentum
+      into the wall the projection removes:
+          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M max(v.n, 0)]/M
+      down to zero (mu_w = 0 for slip, mu_m the area-weighted mean mu_w).
     So a heap at rest stays at rest and no body slides or turns through a
     wall. A body starts to move again where its cells yield.
 
@@ -93,6 +96,8 @@ public:
         label stickFaces = 0;
         vector slipArea = Zero;         // sum of S_f of slip/friction faces
         scalar frictionForce = 0;       // sum of mu_w max(p, 0) |S_f|
+        scalar contactArea = 0;         // sum of |S_f|
+        scalar frictionArea = 0;        // sum of mu_w |S_f|
         label slipFaces = 0;
         // Result
         vector velocity = Zero;
