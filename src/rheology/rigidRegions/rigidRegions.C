@@ -2,6 +2,7 @@
 #include "cellSize.H"
 #include "regionSplit.H"
 #include "syncTools.H"
+#include "globalIndex.H"
 #include "wallFvPatch.H"
 #include "slipFvPatchFields.H"
 #include "partialSlipFvPatchFields.H"
@@ -240,7 +241,12 @@ void Foam::rigidRegions::markRigidCells
 }
 
 
-Foam::labelList Foam::rigidRegions::findBodies(label& nBodies) const
+Foam::labelList Foam::rigidRegions::findBodies
+(
+    label& nBodies,
+    labelList& cellRegion,
+    label& nRegions
+) const
 {
     const scalarField& rigid = rigid_.primitiveField();
     const labelUList& own = mesh_.faceOwner();
@@ -310,6 +316,8 @@ Foam::labelList Foam::rigidRegions::findBodies(label& nBodies) const
             cellBody[celli] = regionBody[regions[celli]];
         }
     }
+    cellRegion = regions;
+    nRegions = regions.nRegions();
     return cellBody;
 }
 
@@ -491,6 +499,8 @@ void Foam::rigidRegions::solveBodies()
 void Foam::rigidRegions::project
 (
     const labelList& cellBody,
+    const labelList& cellRegion,
+    const label nRegions,
     volVectorField& U,
     surfaceScalarField& phi
 ) const
@@ -590,18 +600,57 @@ void Foam::rigidRegions::project
 
     fvScalarMatrix phiREqn(fvm::laplacian(open, phiR) == fvc::div(phi));
 
-    // Fixed at zero: the rigid cells, and any cell whose faces are all
-    // closed (a pocket between bodies), given a diagonal of the Laplacian's
-    // sign first
+    // Fixed at zero: the rigid cells, and one cell of every region of other
+    // cells that is closed all round (a pocket between bodies and walls,
+    // with no face where the potential is fixed), whose potential is
+    // otherwise determined only up to a constant. A cell with no open face
+    // gets a diagonal of the Laplacian's sign first.
+    boolList anchored(nRegions, false);
+    forAll(phiR.boundaryField(), patchi)
+    {
+        if (phiR.boundaryField()[patchi].fixesValue())
+        {
+            for (const label celli : mesh_.boundary()[patchi].faceCells())
+            {
+                anchored[cellRegion[celli]] = true;
+            }
+        }
+    }
+    Pstream::listCombineGather(anchored, orEqOp<bool>());
+    Pstream::listCombineScatter(anchored);
+
+    // The lowest global cell of each region: the same choice in parallel
+    const globalIndex globalCells(mesh_.nCells());
+    labelList firstCell(nRegions, labelMax);
+    forAll(cellBody, celli)
+    {
+        if (cellBody[celli] < 0)
+        {
+            label& first = firstCell[cellRegion[celli]];
+            first = min(first, globalCells.toGlobal(celli));
+        }
+    }
+    Pstream::listCombineGather(firstCell, minEqOp<label>());
+    Pstream::listCombineScatter(firstCell);
+
     scalarField& diag = phiREqn.diag();
     labelList fixedCells(mesh_.nCells());
     label nFixed = 0;
     forAll(cellBody, celli)
     {
-        if (cellBody[celli] >= 0 || diag[celli] == 0)
+        const label regioni = cellRegion[celli];
+        const bool pocketAnchor =
+            cellBody[celli] < 0
+         && !anchored[regioni]
+         && globalCells.toGlobal(celli) == firstCell[regioni];
+
+        if (cellBody[celli] >= 0 || pocketAnchor || diag[celli] == 0)
         {
             fixedCells[nFixed++] = celli;
-            diag[celli] = -1;
+            if (diag[celli] == 0)
+            {
+                diag[celli] = -1;
+            }
         }
     }
     fixedCells.setSize(nFixed);
@@ -689,13 +738,15 @@ void Foam::rigidRegions::correct
     markRigidCells(alpha, p, tau);
 
     label nBodies = 0;
-    const labelList cellBody(findBodies(nBodies));
+    labelList cellRegion;
+    label nRegions = 0;
+    const labelList cellBody(findBodies(nBodies, cellRegion, nRegions));
 
     bodies_.setSize(nBodies);
     bodies_ = body();
     sumBodies(cellBody, U, rho, p);
     solveBodies();
-    project(cellBody, U, phi);
+    project(cellBody, cellRegion, nRegions, U, phi);
 
     scalarField& id = rigidBody_.primitiveFieldRef();
     forAll(cellBody, celli)

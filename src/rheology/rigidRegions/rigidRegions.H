@@ -146,8 +146,16 @@ private:
         );
 
         //- Connected components of the rigid cells: a body index per cell
-        //  (-1 outside), the same in serial and parallel up to numbering
-        labelList findBodies(label& nBodies) const;
+        //  (-1 outside), the same in serial and parallel up to numbering.
+        //  cellRegion: the region of every cell, rigid or not, in a
+        //  splitting where the faces between rigid and other cells separate
+        //  regions (so the other cells form regions too)
+        labelList findBodies
+        (
+            label& nBodies,
+            labelList& cellRegion,
+            label& nRegions
+        ) const;
 
         //- Mass, momenta, inertia and wall contacts of every body
         void sumBodies
@@ -165,6 +173,8 @@ private:
         void project
         (
             const labelList& cellBody,
+            const labelList& cellRegion,
+            const label nRegions,
             volVectorField& U,
             surfaceScalarField& phi
         ) const;
