@@ -15,8 +15,3 @@ target_include_directories(crevasseCracks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(crevasseCracks PUBLIC crevasseSurface Eigen3::Eigen PRIVATE CGAL::CGAL)
 # sqrt without the errno branch (results are the same IEEE values).
 target_compile_options(crevasseCracks PRIVATE -Wall -Wextra -fno-math-errno)
-
-# The benchmark lives in bench/cracks; add it from here while bench/ has no CMakeLists of its own.
-if(EXISTS ${CMAKE_SOURCE_DIR}/bench/cracks/CMakeLists.txt AND NOT EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
-    add_subdirectory(${CMAKE_SOURCE_DIR}/bench/cracks ${CMAKE_BINARY_DIR}/bench/cracks)
-endif()
