@@ -26,6 +26,7 @@ foreach(part
         src/surface
         src/retile
         src/cracks
+        src/tracking
         applications/utilities/surfaceQuality
         applications/utilities/retileSurface
         applications/utilities/crackSurface

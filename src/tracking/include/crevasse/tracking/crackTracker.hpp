@@ -1,0 +1,108 @@
+// Surface cracks through an animation (thesis 3.5): one CrackTracker carries the cracks
+// of one surface from frame to frame. For each new frame (advance):
+//
+//   1. advect: every crack point of the previous frame moves with the surface velocity
+//      between the two times (Heun: x* = x + dt u_prev(x), projected onto the new surface,
+//      then x' = x + dt/2 (u_prev(x) + u_new(x*))); the point is then projected onto the new
+//      surface. A point farther than lostDistance (x the expected edge length) from it has
+//      lost the surface under it: the point and its crack edges are dropped;
+//   2. re-tile the new surface (Turk) with the crack points fixed and the crack edges as
+//      fixed edges: an edge the triangulation lost is restored by flipping the quad of the
+//      two triangles between its ends (RetileOptions::fixedEdges); one that no flip restores
+//      follows the shortest path of up to four mesh edges that stays near it;
+//   3. reopen the crack edges (CrackSurface::applyCrackSet: the crack tips keep their
+//      boost), then grow cracks with this frame's stress (the surface's triangle field
+//      named in the crack parameters).
+//
+// The surface handed in is the free surface of the frame with the point field "U" (the
+// velocity; without it the cracks stay where they are) and the stress field. The tracker
+// only sees surfaces: OpenFOAM is on the other side (src/functionObjects/surfaceCracks).
+//
+// This header is C++11 so that the OpenFOAM side (compiled as C++11) can include it;
+// the implementation is C++17.
+#pragma once
+
+#include "crevasse/surface/mesh.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crevasse {
+namespace tracking {
+
+// Bad settings or state files; the message names the file, line and keyword.
+struct TrackerError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// What one frame did, for the log.
+struct FrameStatistics {
+    double time = 0;
+    int trackedPoints = 0;        // crack points carried from the previous frame
+    int lostPoints = 0;           // ... dropped: no surface under them
+    double previousLength = 0;    // crack length of the previous frame
+    double keptLength = 0;        // ... of it reopened in this frame
+    int restoredEdges = 0;        // crack edges restored by a flip after re-tiling
+    int reroutedEdges = 0;        // crack edges run along a short path of mesh edges instead
+    int missingEdges = 0;         // crack edges none of that could keep
+    int splits = 0;               // new crack growth: vertex splits this frame
+    double crackLength = 0;       // total crack length after growth
+    int cracks = 0;               // connected crack networks after growth
+    int vertices = 0;             // of the re-tiled surface
+    int triangles = 0;            // of the cut surface
+    double expectedEdgeLength = 0;
+    std::vector<std::pair<std::string, double> > seconds;  // per phase
+};
+
+struct Frame {
+    // The cut surface: triangles, point fields U, crackDistance, crackTip, triangle fields
+    // of the input (stress) and crackStress.
+    TriangleMesh surface;
+    // The cracks as line cells (one per crack edge) on their own points: point field U,
+    // line fields crackId and crackLength.
+    TriangleMesh cracks;
+    FrameStatistics statistics;
+};
+
+class CrackTracker {
+public:
+    // Settings from the dictionary file (OpenFOAM syntax; sub-dictionaries retile, cracks,
+    // tracking: see docs/surfaceCracks.md); other top-level keywords are not read here.
+    explicit CrackTracker(const std::string& dictionaryFile);
+    ~CrackTracker();
+    CrackTracker(const CrackTracker&) = delete;
+    CrackTracker& operator=(const CrackTracker&) = delete;
+
+    // The next frame: the free surface at `time` (later than the last frame's).
+    // An empty surface drops every crack. Throws TrackerError (or the re-tiling / crack
+    // errors) for surfaces it cannot work on.
+    Frame advance(const TriangleMesh& surface, double time);
+
+    // Whether a frame (or a loaded state) exists, and its time.
+    bool hasState() const;
+    double stateTime() const;
+    // Crack points, edges, tips and the velocity at the crack points of the last frame,
+    // as text (written through a temporary file and renamed). loadState reads it back:
+    // advancing from a loaded state gives the same frames as advancing without the break.
+    void saveState(const std::string& path) const;
+    void loadState(const std::string& path);
+    void clearState();
+
+    // A one-line summary of the settings, for the log.
+    std::string describeSettings() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Fraction of the crack length of `previous` (line cells; their points moved by dt times
+// the point field U when present) that lies within `distance` of the line cells of
+// `next`: the persistence figure of the animation (sampled at 8 points per edge).
+double persistentCrackFraction(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance);
+
+}  // namespace tracking
+}  // namespace crevasse

@@ -1,0 +1,521 @@
+#include "crevasse/tracking/crackTracker.hpp"
+
+#include "crevasse/cracks/crackSurface.hpp"
+#include "crevasse/cracks/dictionary.hpp"
+#include "crevasse/cracks/output.hpp"
+#include "crevasse/cracks/parameters.hpp"
+#include "crevasse/retile/retile.hpp"
+#include "crevasse/retile/surfaceDistance.hpp"
+#include "crevasse/surface/topology.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace crevasse::tracking {
+
+using cracks::CrackSet;
+using cracks::Dictionary;
+
+namespace {
+
+struct Settings {
+    RetileOptions retile;
+    cracks::CrackParameters cracks;
+    double lostDistance = 2.0;  // x expected edge length
+    std::string velocityField = "U";
+};
+
+bool readSwitch(const Dictionary& d, const std::string& keyword, bool fallback) {
+    if (!d.found(keyword)) return fallback;
+    const std::string w = d.getWord(keyword);
+    if (w == "true" || w == "yes" || w == "on") return true;
+    if (w == "false" || w == "no" || w == "off") return false;
+    d.fail(keyword, "expected a switch (true/false, yes/no, on/off), not '" + w + "'");
+}
+
+RetileOptions readRetile(const Dictionary& d) {
+    d.checkKeywords({"vertices", "seed", "repulsionSteps", "damping", "boundaryCornerAngle", "improveQuality",
+                     "flipTolerance"});
+    RetileOptions o;
+    const long long vertices = d.getInteger("vertices", 5000);
+    if (vertices < 4) d.fail("vertices", "must be >= 4");
+    o.vertices = int(vertices);
+    const long long seed = d.getInteger("seed", 1);
+    if (seed < 0) d.fail("seed", "must be >= 0");
+    o.seed = std::uint64_t(seed);
+    const long long steps = d.getInteger("repulsionSteps", o.repulsionSteps);
+    if (steps < 0) d.fail("repulsionSteps", "must be >= 0");
+    o.repulsionSteps = int(steps);
+    o.damping = d.getScalar("damping", o.damping);
+    if (!(o.damping >= 0 && o.damping <= 1)) d.fail("damping", "must lie in [0, 1]");
+    o.boundaryCornerAngle = d.getScalar("boundaryCornerAngle", o.boundaryCornerAngle);
+    if (!(o.boundaryCornerAngle >= 0 && o.boundaryCornerAngle < 180))
+        d.fail("boundaryCornerAngle", "must lie in [0, 180) degrees");
+    o.improveQuality = readSwitch(d, "improveQuality", o.improveQuality);
+    o.flipTolerance = d.getScalar("flipTolerance", o.flipTolerance);
+    if (!(o.flipTolerance >= 0)) d.fail("flipTolerance", "must be >= 0");
+    return o;
+}
+
+Settings readSettings(const std::string& file) {
+    Settings s;
+    Dictionary dict;
+    try {
+        dict = Dictionary::readFile(file);
+    } catch (const cracks::DictionaryError& e) {
+        throw TrackerError(e.what());
+    }
+    try {
+        if (dict.found("retile")) s.retile = readRetile(dict.subDict("retile"));
+        else s.retile.vertices = 5000;
+        if (dict.found("cracks")) {
+            const Dictionary& c = dict.subDict("cracks");
+            s.cracks = cracks::readParameters(c);
+            if (!c.found("stress")) {  // the frame's sampled stress, not the generator's default
+                s.cracks.stress.type = cracks::StressSource::Type::field;
+                s.cracks.stress.fieldName = "stress";
+            }
+        } else {
+            s.cracks.stress.type = cracks::StressSource::Type::field;
+        }
+        if (dict.found("tracking")) {
+            const Dictionary& t = dict.subDict("tracking");
+            t.checkKeywords({"lostDistance", "velocity"});
+            s.lostDistance = t.getScalar("lostDistance", s.lostDistance);
+            if (!(s.lostDistance > 0)) t.fail("lostDistance", "must be > 0");
+            s.velocityField = t.getWord("velocity", s.velocityField);
+        }
+    } catch (const cracks::DictionaryError& e) {
+        throw TrackerError(e.what());
+    } catch (const std::invalid_argument& e) {
+        throw TrackerError(file + ": cracks: " + e.what());
+    }
+    return s;
+}
+
+// Point field `name` of `mesh` interpolated at p on triangle t (barycentric); zero if absent.
+Vec3 sampleVector(const TriangleMesh& mesh, const std::string& name, int t, const Vec3& p) {
+    auto it = mesh.pointData.find(name);
+    if (it == mesh.pointData.end() || it->second.kind != FieldKind::vector || t < 0) return Vec3::Zero();
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3 &a = mesh.points[tri[0]], &b = mesh.points[tri[1]], &c = mesh.points[tri[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    const double n2 = n.squaredNorm();
+    Vec3 w(1.0 / 3, 1.0 / 3, 1.0 / 3);
+    if (n2 > 0) {
+        w[0] = (c - b).cross(p - b).dot(n) / n2;
+        w[1] = (a - c).cross(p - c).dot(n) / n2;
+        w[2] = 1.0 - w[0] - w[1];
+    }
+    const std::vector<double>& v = it->second.values;
+    Vec3 u = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) u += w[k] * Vec3(v[3 * tri[k]], v[3 * tri[k] + 1], v[3 * tri[k] + 2]);
+    return u;
+}
+
+double crackSetLength(const CrackSet& set) {
+    double length = 0;
+    for (const CrackSet::Edge& e : set.edges) length += (set.points[e.b] - set.points[e.a]).norm();
+    return length;
+}
+
+// Edge length of an even triangulation of `area` with n vertices (2n equilateral triangles).
+double expectedEdgeLength(double area, int n) { return std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max(n, 1))); }
+
+// The cut surface without its line cells.
+TriangleMesh surfacePart(const TriangleMesh& cut) {
+    TriangleMesh s = cut;
+    s.lines.clear();
+    s.lineData.clear();
+    return s;
+}
+
+// The line cells on their own points, with the point fields of those points.
+TriangleMesh crackPart(const TriangleMesh& cut) {
+    TriangleMesh c;
+    std::vector<int> index(cut.points.size(), -1);
+    std::vector<int> source;
+    for (const Segment& l : cut.lines) {
+        Segment m;
+        for (int k = 0; k < 2; ++k) {
+            if (index[l[k]] < 0) {
+                index[l[k]] = int(c.points.size());
+                c.points.push_back(cut.points[l[k]]);
+                source.push_back(l[k]);
+            }
+            m[k] = index[l[k]];
+        }
+        c.lines.push_back(m);
+    }
+    c.lineData = cut.lineData;
+    for (const auto& [name, field] : cut.pointData) {
+        const int nc = field.components();
+        Field f = makeField(field.kind, source.size());
+        for (std::size_t i = 0; i < source.size(); ++i)
+            for (int k = 0; k < nc; ++k) f.values[i * nc + k] = field.values[std::size_t(source[i]) * nc + k];
+        c.pointData[name] = std::move(f);
+    }
+    return c;
+}
+
+std::vector<std::vector<int>> vertexNeighbours(const EdgeTable& edges, int vertexCount) {
+    std::vector<std::vector<int>> n(static_cast<std::size_t>(vertexCount));
+    for (const EdgeKey& k : edges.edges) {
+        n[k.a].push_back(k.b);
+        n[k.b].push_back(k.a);
+    }
+    return n;
+}
+
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a;
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
+
+// The shortest path of at most four mesh edges from a to b whose vertices stay within half
+// the segment's length of the segment ab: a crack edge the re-tiled mesh has no edge for
+// follows it (vertices a, ..., b; empty if there is none).
+std::vector<int> edgePathAlong(const TriangleMesh& mesh, const std::vector<std::vector<int>>& neighbours, int a, int b) {
+    const Vec3 &pa = mesh.points[a], &pb = mesh.points[b];
+    const double reach = 0.5 * (pb - pa).norm();
+    const int maxEdges = 4;
+    // Bellman-Ford by edge count over the few vertices near the segment (deterministic).
+    std::map<int, std::pair<double, int>> best{{a, {0.0, -1}}};  // vertex -> (length, previous)
+    std::vector<int> frontier{a};
+    for (int step = 0; step < maxEdges && !frontier.empty(); ++step) {
+        std::map<int, std::pair<double, int>> improved;
+        for (int v : frontier)
+            for (int w : neighbours[v]) {
+                if (w != b && distanceToSegment(mesh.points[w], pa, pb) > reach) continue;
+                const double length = best[v].first + (mesh.points[w] - mesh.points[v]).norm();
+                auto it = best.find(w);
+                if (it != best.end() && it->second.first <= length) continue;
+                auto jt = improved.find(w);
+                if (jt == improved.end() || length < jt->second.first) improved[w] = {length, v};
+            }
+        frontier.clear();
+        for (const auto& [w, entry] : improved) {
+            best[w] = entry;
+            if (w != b) frontier.push_back(w);
+        }
+    }
+    if (!best.count(b)) return {};
+    std::vector<int> path;
+    for (int v = b; v >= 0; v = best[v].second) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+}  // namespace
+
+struct CrackTracker::Impl {
+    std::string dictionaryFile;
+    Settings settings;
+    bool hasState = false;
+    double time = 0;
+    CrackSet cracks;               // of the last frame
+    std::vector<Vec3> velocity;    // at cracks.points
+};
+
+CrackTracker::CrackTracker(const std::string& dictionaryFile) : impl_(new Impl) {
+    impl_->dictionaryFile = dictionaryFile;
+    impl_->settings = readSettings(dictionaryFile);
+}
+
+CrackTracker::~CrackTracker() = default;
+
+bool CrackTracker::hasState() const { return impl_->hasState; }
+double CrackTracker::stateTime() const { return impl_->time; }
+
+void CrackTracker::clearState() {
+    impl_->hasState = false;
+    impl_->time = 0;
+    impl_->cracks = CrackSet();
+    impl_->velocity.clear();
+}
+
+std::string CrackTracker::describeSettings() const {
+    const Settings& s = impl_->settings;
+    std::ostringstream os;
+    os << "re-tile to " << s.retile.vertices << " vertices (seed " << s.retile.seed << "), cracks: toughness "
+       << s.cracks.toughness << ", " << s.cracks.iterations << " iterations x " << s.cracks.splitsPerIteration
+       << " splits, stress "
+       << (s.cracks.stress.type == cracks::StressSource::Type::field ? "field " + s.cracks.stress.fieldName
+                                                                     : std::string("from the dictionary"))
+       << "; crack points lost beyond " << s.lostDistance << " edge lengths";
+    return os.str();
+}
+
+Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
+    Impl& m = *impl_;
+    const Settings& s = m.settings;
+    Frame frame;
+    FrameStatistics& stats = frame.statistics;
+    stats.time = time;
+    auto clock = std::chrono::steady_clock::now();
+    auto lap = [&](const char* phase) {
+        const auto now = std::chrono::steady_clock::now();
+        stats.seconds.emplace_back(phase, std::chrono::duration<double>(now - clock).count());
+        clock = now;
+    };
+
+    if (m.hasState && !(time > m.time))
+        throw TrackerError("frame time " + std::to_string(time) + " is not after the previous frame's (" +
+                           std::to_string(m.time) + ")");
+    stats.previousLength = m.hasState ? crackSetLength(m.cracks) : 0.0;
+    stats.trackedPoints = m.hasState ? int(m.cracks.points.size()) : 0;
+
+    if (surface.empty()) {
+        stats.lostPoints = stats.trackedPoints;
+        m.cracks = CrackSet();
+        m.velocity.clear();
+        m.hasState = true;
+        m.time = time;
+        return frame;
+    }
+
+    stats.expectedEdgeLength = expectedEdgeLength(surfaceArea(surface), s.retile.vertices);
+    const double lostDistance = s.lostDistance * stats.expectedEdgeLength;
+
+    // 1. Advect the crack points and project them onto the new surface (Heun's method).
+    RetileOptions retileOptions = s.retile;
+    std::vector<int> fixedOfPoint(m.cracks.points.size(), -1);
+    {
+        const SurfaceDistance onSurface(surface);
+        const double dt = m.hasState ? time - m.time : 0.0;
+        for (std::size_t i = 0; i < m.cracks.points.size(); ++i) {
+            const Vec3& x = m.cracks.points[i];
+            const Vec3& uOld = m.velocity[i];
+            int t = -1;
+            const Vec3 predicted = onSurface.closestPoint(x + dt * uOld, &t);
+            const Vec3 uNew = sampleVector(surface, s.velocityField, t, predicted);
+            const Vec3 moved = x + 0.5 * dt * (uOld + uNew);
+            const Vec3 projected = onSurface.closestPoint(moved, &t);
+            if ((projected - moved).norm() > lostDistance) {
+                ++stats.lostPoints;
+                continue;
+            }
+            fixedOfPoint[i] = int(retileOptions.fixedPoints.size());
+            retileOptions.fixedPoints.push_back(projected);
+        }
+        for (const CrackSet::Edge& e : m.cracks.edges) {
+            const int a = fixedOfPoint[e.a], b = fixedOfPoint[e.b];
+            if (a >= 0 && b >= 0) retileOptions.fixedEdges.push_back({a, b});
+        }
+    }
+    lap("advect");
+
+    // 2. Re-tile with the crack points fixed; lost crack edges restored by flips.
+    RetileResult retiled = retileSurface(surface, retileOptions);
+    stats.vertices = int(retiled.mesh.points.size());
+    stats.restoredEdges = retiled.restoredFixedEdges;
+    lap("retile");
+
+    // 3. Reopen the tracked cracks, at the vertices the fixed points became.
+    cracks::CrackSurface cut(retiled.mesh, s.cracks);
+    if (!m.cracks.edges.empty()) {
+        const EdgeTable edges = buildEdgeTable(retiled.mesh);
+        auto vertexOf = [&](int crackPoint) {
+            const int f = fixedOfPoint[crackPoint];
+            return f >= 0 ? retiled.fixedVertex[f] : -1;
+        };
+        CrackSet reopen;
+        std::vector<int> reopenPoint(m.cracks.points.size(), -1);
+        auto pointOf = [&](int crackPoint) {
+            if (reopenPoint[crackPoint] < 0) {
+                reopenPoint[crackPoint] = int(reopen.points.size());
+                reopen.points.push_back(retiled.mesh.points[vertexOf(crackPoint)]);
+            }
+            return reopenPoint[crackPoint];
+        };
+        std::vector<int> meshPoint(retiled.mesh.points.size(), -1);  // reopen point of an extra path vertex
+        auto pointOfVertex = [&](int v) {
+            if (meshPoint[v] < 0) {
+                meshPoint[v] = int(reopen.points.size());
+                reopen.points.push_back(retiled.mesh.points[v]);
+            }
+            return meshPoint[v];
+        };
+        const std::vector<std::vector<int>> neighbours = vertexNeighbours(edges, int(retiled.mesh.points.size()));
+        for (const CrackSet::Edge& e : m.cracks.edges) {
+            const int va = vertexOf(e.a), vb = vertexOf(e.b);
+            if (va < 0 || vb < 0 || va == vb) continue;
+            const double edgeLength = (m.cracks.points[e.b] - m.cracks.points[e.a]).norm();
+            if (edges.find(va, vb) >= 0) {
+                stats.keptLength += edgeLength;
+                reopen.edges.push_back({pointOf(e.a), pointOf(e.b), e.crackId});
+                continue;
+            }
+            // Neither an edge nor restorable by one flip: follow the mesh edges close to it.
+            const std::vector<int> path = edgePathAlong(retiled.mesh, neighbours, va, vb);
+            if (path.empty()) {
+                ++stats.missingEdges;
+                continue;
+            }
+            ++stats.reroutedEdges;
+            stats.keptLength += edgeLength;
+            for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+                const int pa = k == 0 ? pointOf(e.a) : pointOfVertex(path[k]);
+                const int pb = k + 2 == path.size() ? pointOf(e.b) : pointOfVertex(path[k + 1]);
+                reopen.edges.push_back({pa, pb, e.crackId});
+            }
+        }
+        for (const CrackSet::Tip& tip : m.cracks.tips)
+            if (vertexOf(tip.point) >= 0) reopen.tips.push_back({pointOf(tip.point), tip.crackId, tip.boost});
+        cut.applyCrackSet(reopen, 1e-9 * boundingBoxDiagonal(retiled.mesh));
+    }
+    lap("reopen");
+
+    // 4. Grow with this frame's stress.
+    cut.run();
+    stats.splits = cut.statistics().splits;
+    lap("grow");
+
+    cracks::CrackOutputOptions outputOptions;
+    outputOptions.openWidth = s.cracks.openWidth;
+    const TriangleMesh output = cracks::crackOutputMesh(cut, outputOptions);
+    frame.surface = surfacePart(output);
+    frame.cracks = crackPart(output);
+    stats.triangles = int(frame.surface.triangles.size());
+    stats.cracks = cut.crackCount();
+
+    // The state for the next frame: the crack set and the velocity at its points.
+    m.cracks = cut.crackSet();
+    stats.crackLength = crackSetLength(m.cracks);
+    m.velocity.assign(m.cracks.points.size(), Vec3::Zero());
+    if (!m.cracks.points.empty()) {
+        const SurfaceDistance onRetiled(retiled.mesh);
+        for (std::size_t i = 0; i < m.cracks.points.size(); ++i) {
+            int t = -1;
+            const Vec3 p = onRetiled.closestPoint(m.cracks.points[i], &t);
+            m.velocity[i] = sampleVector(retiled.mesh, s.velocityField, t, p);
+        }
+    }
+    m.hasState = true;
+    m.time = time;
+    lap("output");
+    return frame;
+}
+
+// State file:
+//   crevasseCrackTracker 1
+//   time T
+//   velocities N        then N lines "ux uy uz", one per crack point
+//   crackSet            the rest is the crack set (crevasse/cracks/output.hpp)
+void CrackTracker::saveState(const std::string& path) const {
+    const Impl& m = *impl_;
+    std::ostringstream os;
+    os << std::setprecision(17);
+    os << "crevasseCrackTracker 1\n";
+    os << "time " << m.time << "\n";
+    os << "velocities " << m.velocity.size() << "\n";
+    for (const Vec3& u : m.velocity) os << u.x() << ' ' << u.y() << ' ' << u.z() << "\n";
+    os << "crackSet\n" << cracks::formatCrackSet(m.cracks);
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out << os.str();
+        out.close();
+        if (!out) {
+            std::remove(temp.c_str());
+            throw TrackerError(path + ": cannot write the crack state");
+        }
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+        std::remove(temp.c_str());
+        throw TrackerError(path + ": cannot write the crack state");
+    }
+}
+
+void CrackTracker::loadState(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw TrackerError(path + ": cannot open the crack state");
+    std::ostringstream all;
+    all << in.rdbuf();
+    const std::string text = all.str();
+    std::istringstream is(text);
+    int lineNo = 0;
+    std::string line;
+    auto next = [&](const char* what) {
+        if (!std::getline(is, line)) throw TrackerError(path + ": line " + std::to_string(lineNo + 1) + ": expected " + what);
+        ++lineNo;
+        return std::istringstream(line);
+    };
+    auto fail = [&](const std::string& what) -> void {
+        throw TrackerError(path + ": line " + std::to_string(lineNo) + ": " + what);
+    };
+    std::string word;
+    int version = 0;
+    if (!(next("the header 'crevasseCrackTracker 1'") >> word >> version) || word != "crevasseCrackTracker" || version != 1)
+        fail("expected the header 'crevasseCrackTracker 1'");
+    double time = 0;
+    if (!(next("'time T'") >> word >> time) || word != "time" || !std::isfinite(time)) fail("expected 'time T'");
+    long long count = -1;
+    if (!(next("'velocities N'") >> word >> count) || word != "velocities" || count < 0) fail("expected 'velocities N'");
+    std::vector<Vec3> velocity;
+    velocity.reserve(std::size_t(std::min<long long>(count, 1 << 20)));
+    for (long long i = 0; i < count; ++i) {
+        Vec3 u;
+        if (!(next("a velocity 'ux uy uz'") >> u.x() >> u.y() >> u.z()) || !u.allFinite()) fail("expected a velocity 'ux uy uz'");
+        velocity.push_back(u);
+    }
+    if (!(next("'crackSet'") >> word) || word != "crackSet") fail("expected 'crackSet'");
+    const std::size_t start = std::size_t(is.tellg());
+    CrackSet set;
+    try {
+        set = cracks::parseCrackSet(start < text.size() ? text.substr(start) : std::string(), path + " (crack set after line " +
+                                                                             std::to_string(lineNo) + ")");
+    } catch (const cracks::CrackInputError& e) {
+        throw TrackerError(e.what());
+    }
+    if (set.points.size() != velocity.size())
+        throw TrackerError(path + ": " + std::to_string(velocity.size()) + " velocities for " +
+                           std::to_string(set.points.size()) + " crack points");
+    impl_->cracks = std::move(set);
+    impl_->velocity = std::move(velocity);
+    impl_->time = time;
+    impl_->hasState = true;
+}
+
+double persistentCrackFraction(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance) {
+    std::vector<Vec3> moved = previous.points;
+    auto u = previous.pointData.find("U");
+    if (u != previous.pointData.end() && u->second.kind == FieldKind::vector)
+        for (std::size_t i = 0; i < moved.size(); ++i)
+            moved[i] += dt * Vec3(u->second.values[3 * i], u->second.values[3 * i + 1], u->second.values[3 * i + 2]);
+    std::vector<std::array<Vec3, 2>> segments;
+    for (const Segment& l : next.lines) segments.push_back({next.points[l[0]], next.points[l[1]]});
+    const int samples = 8;
+    std::vector<Vec3> points;
+    std::vector<double> weights;
+    for (const Segment& l : previous.lines) {
+        const Vec3 &a = moved[l[0]], &b = moved[l[1]];
+        const double length = (b - a).norm();
+        for (int k = 0; k < samples; ++k) {
+            points.push_back(a + (k + 0.5) / samples * (b - a));
+            weights.push_back(length / samples);
+        }
+    }
+    double total = 0, found = 0;
+    if (points.empty()) return 1.0;
+    const std::vector<double> d = segments.empty() ? std::vector<double>(points.size(), std::numeric_limits<double>::infinity())
+                                                   : cracks::distanceToSegments(points, segments);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        total += weights[i];
+        if (d[i] <= distance) found += weights[i];
+    }
+    return total > 0 ? found / total : 1.0;
+}
+
+}  // namespace crevasse::tracking

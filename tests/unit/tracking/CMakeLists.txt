@@ -1,0 +1,5 @@
+add_executable(trackingTests
+    crackTrackerTest.cpp
+)
+target_link_libraries(trackingTests PRIVATE crevasseTracking crevasseCracks GTest::gtest_main)
+gtest_discover_tests(trackingTests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,195 @@
+// The crack tracker on moving planar patches: cracks move with the surface, are lost only
+// with the surface under them, and a run continues exactly from a saved state.
+#include "crevasse/tracking/crackTracker.hpp"
+
+#include "crevasse/cracks/testMeshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+
+using namespace crevasse;
+using namespace crevasse::tracking;
+
+namespace {
+
+std::string writeFile(const std::string& name, const std::string& text) {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+const char* kSettings = R"(
+FoamFile { version 2.0; format ascii; class dictionary; object surfaceCracksDict; }
+field alpha.ice;    // read by the OpenFOAM side only
+retile { vertices 1200; seed 3; }
+cracks
+{
+    toughness 0.02;
+    iterations 40;
+    splitsPerIteration 6;
+}
+tracking { lostDistance 2; }
+)";
+
+// A 1 m x 1 m jittered grid moved by `shift`, with velocity u and the uniform stress
+// sigma_xx = tension (cracks run across x), cut to x <= xMax.
+TriangleMesh patch(const Vec3& shift, const Vec3& u, double tension, double xMax = 1e9) {
+    TriangleMesh grid = cracks::jitteredGrid(30, 1.0, 0.2, 7);
+    TriangleMesh mesh;
+    std::vector<int> index(grid.points.size(), -1);
+    for (const Triangle& t : grid.triangles) {
+        const Vec3 c = (grid.points[t[0]] + grid.points[t[1]] + grid.points[t[2]]) / 3.0 + shift;
+        if (c.x() > xMax) continue;
+        Triangle m;
+        for (int k = 0; k < 3; ++k) {
+            if (index[t[k]] < 0) {
+                index[t[k]] = int(mesh.points.size());
+                mesh.points.push_back(grid.points[t[k]] + shift);
+            }
+            m[k] = index[t[k]];
+        }
+        mesh.triangles.push_back(m);
+    }
+    Field velocity = makeField(FieldKind::vector, mesh.points.size());
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+        for (int k = 0; k < 3; ++k) velocity.values[3 * i + k] = u[k];
+    mesh.pointData["U"] = velocity;
+    Field stress = makeField(FieldKind::symmTensor, mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) stress.values[6 * t] = tension;
+    mesh.triangleData["stress"] = stress;
+    return mesh;
+}
+
+double length(const TriangleMesh& lines, const std::function<bool(const Vec3&)>& where = nullptr) {
+    double sum = 0;
+    for (const Segment& l : lines.lines) {
+        const Vec3 &a = lines.points[l[0]], &b = lines.points[l[1]];
+        if (!where || where(0.5 * (a + b))) sum += (b - a).norm();
+    }
+    return sum;
+}
+
+}  // namespace
+
+TEST(CrackTracker, CracksMoveWithTheSurface) {
+    const std::string dict = writeFile("trackerMove", kSettings);
+    CrackTracker tracker(dict);
+    const Vec3 u(0.1, 0, 0);
+    const Frame first = tracker.advance(patch(Vec3::Zero(), u, 1.0), 0.0);
+    ASSERT_GT(length(first.cracks), 1.0) << "no cracks to track";
+    // No stress in the second frame: the cracks in it are the tracked ones (and what their
+    // tips' boost still grows).
+    const Frame second = tracker.advance(patch(u, u, 0.0), 1.0);
+    const double h = second.statistics.expectedEdgeLength;
+    EXPECT_EQ(second.statistics.lostPoints, 0);
+    EXPECT_EQ(second.statistics.missingEdges, 0);
+    EXPECT_GE(persistentCrackFraction(first.cracks, second.cracks, 1.0, 2 * h), 0.99);
+    EXPECT_GE(second.statistics.keptLength, 0.99 * second.statistics.previousLength);
+    // ... and they moved: left where they were, most would be more than two edges off.
+    EXPECT_LT(persistentCrackFraction(first.cracks, second.cracks, 0.0, 2 * h), 0.5);
+    // The moved cracks are as long as before (within the re-tiling's chords).
+    EXPECT_NEAR(length(second.cracks), length(first.cracks), 0.05 * length(first.cracks));
+}
+
+TEST(CrackTracker, CracksGoOnlyWithTheSurface) {
+    const std::string dict = writeFile("trackerLoss", kSettings);
+    CrackTracker tracker(dict);
+    const Vec3 u(0.1, 0, 0);
+    const Frame first = tracker.advance(patch(Vec3::Zero(), u, 1.0), 0.0);
+    // The new surface ends at x = 0.6: cracks beyond are lost with it, the others stay.
+    const Frame second = tracker.advance(patch(u, u, 0.0, 0.6), 1.0);
+    EXPECT_GT(second.statistics.lostPoints, 0);
+    for (const Vec3& p : second.cracks.points) EXPECT_LE(p.x(), 0.6 + 1e-9);
+    const double h = second.statistics.expectedEdgeLength;
+    const double keptRegion = length(first.cracks, [&](const Vec3& m) { return m.x() + 0.1 < 0.6 - 2 * h; });
+    EXPECT_GT(keptRegion, 0.3);
+    EXPECT_GE(second.statistics.keptLength, 0.95 * keptRegion);
+    EXPECT_LE(second.statistics.keptLength, length(first.cracks, [&](const Vec3& m) { return m.x() + 0.1 < 0.6 + 2 * h; }));
+}
+
+TEST(CrackTracker, EmptySurfaceDropsEveryCrack) {
+    const std::string dict = writeFile("trackerEmpty", kSettings);
+    CrackTracker tracker(dict);
+    tracker.advance(patch(Vec3::Zero(), Vec3::Zero(), 1.0), 0.0);
+    const Frame gone = tracker.advance(TriangleMesh(), 1.0);
+    EXPECT_TRUE(gone.surface.empty());
+    EXPECT_TRUE(gone.cracks.lines.empty());
+    const Frame again = tracker.advance(patch(Vec3::Zero(), Vec3::Zero(), 0.0), 2.0);
+    EXPECT_EQ(again.statistics.trackedPoints, 0);
+    EXPECT_TRUE(again.cracks.lines.empty());
+}
+
+TEST(CrackTracker, RestartFromSavedStateIsExact) {
+    const std::string dict = writeFile("trackerRestart", kSettings);
+    const Vec3 u(0.05, 0.02, 0);
+    auto frame = [&](int k) { return patch(double(k) * u, u, 0.6 + 0.3 * k); };
+    CrackTracker straight(dict);
+    straight.advance(frame(0), 0.0);
+    straight.advance(frame(1), 1.0);
+    const Frame expected = straight.advance(frame(2), 2.0);
+
+    CrackTracker before(dict);
+    before.advance(frame(0), 0.0);
+    before.advance(frame(1), 1.0);
+    const std::string state = ::testing::TempDir() + "trackerState";
+    before.saveState(state);
+    CrackTracker after(dict);
+    after.loadState(state);
+    EXPECT_DOUBLE_EQ(after.stateTime(), 1.0);
+    const Frame resumed = after.advance(frame(2), 2.0);
+
+    ASSERT_GT(expected.cracks.lines.size(), 0u);
+    ASSERT_EQ(resumed.surface.points.size(), expected.surface.points.size());
+    ASSERT_EQ(resumed.cracks.lines, expected.cracks.lines);
+    for (std::size_t i = 0; i < expected.surface.points.size(); ++i)
+        ASSERT_EQ(resumed.surface.points[i], expected.surface.points[i]) << "point " << i;
+    EXPECT_EQ(resumed.surface.triangles, expected.surface.triangles);
+}
+
+TEST(CrackTracker, FramesMustMoveForwardInTime) {
+    const std::string dict = writeFile("trackerTime", kSettings);
+    CrackTracker tracker(dict);
+    tracker.advance(patch(Vec3::Zero(), Vec3::Zero(), 0.0), 1.0);
+    EXPECT_THROW(tracker.advance(patch(Vec3::Zero(), Vec3::Zero(), 0.0), 1.0), TrackerError);
+}
+
+TEST(CrackTracker, BadSettingsNameFileAndKeyword) {
+    const std::string bad = writeFile("trackerBad", "retile\n{\n    vertices -3;\n}\n");
+    try {
+        CrackTracker tracker(bad);
+        FAIL() << "no error";
+    } catch (const TrackerError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(bad), std::string::npos) << what;
+        EXPECT_NE(what.find("vertices"), std::string::npos) << what;
+    }
+    const std::string misspelt = writeFile("trackerMisspelt", "tracking { lostDistanse 2; }\n");
+    EXPECT_THROW(CrackTracker tracker(misspelt), TrackerError);
+    const std::string crackBad = writeFile("trackerCrackBad", "cracks { toughness -1; }\n");
+    try {
+        CrackTracker tracker(crackBad);
+        FAIL() << "no error";
+    } catch (const TrackerError& e) {
+        EXPECT_NE(std::string(e.what()).find("toughness"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CrackTracker, BadStateNamesFileAndLine) {
+    const std::string dict = writeFile("trackerStateDict", kSettings);
+    CrackTracker tracker(dict);
+    const std::string bad = writeFile("trackerBadState", "crevasseCrackTracker 1\ntime 1\nvelocities 2\n0 0 0\nx y z\n");
+    try {
+        tracker.loadState(bad);
+        FAIL() << "no error";
+    } catch (const TrackerError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(bad), std::string::npos) << what;
+        EXPECT_NE(what.find("line 5"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(tracker.hasState());
+}
