@@ -30,6 +30,7 @@ foreach(part
         applications/utilities/surfaceQuality
         applications/utilities/retileSurface
         applications/utilities/crackSurface
+        applications/utilities/crackPersistence
         tests/unit
         bench)
     if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -302,7 +302,10 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
             const Vec3 uNew = sampleVector(surface, s.velocityField, t, predicted);
             const Vec3 moved = x + 0.5 * dt * (uOld + uNew);
             const Vec3 projected = onSurface.closestPoint(moved, &t);
-            if ((projected - moved).norm() > lostDistance) {
+            // Lost only where the surface is farther than the advection can be wrong: the
+            // distance allowed grows by the Euler-Heun difference, the step's error estimate.
+            const double advectionError = (moved - (x + dt * uOld)).norm();
+            if ((projected - moved).norm() > lostDistance + advectionError) {
                 ++stats.lostPoints;
                 continue;
             }

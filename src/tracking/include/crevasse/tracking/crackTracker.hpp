@@ -4,8 +4,9 @@
 //   1. advect: every crack point of the previous frame moves with the surface velocity
 //      between the two times (Heun: x* = x + dt u_prev(x), projected onto the new surface,
 //      then x' = x + dt/2 (u_prev(x) + u_new(x*))); the point is then projected onto the new
-//      surface. A point farther than lostDistance (x the expected edge length) from it has
-//      lost the surface under it: the point and its crack edges are dropped;
+//      surface. A point farther from it than lostDistance (x the expected edge length) plus
+//      the step's error estimate |x' - (x + dt u_prev(x))| has lost the surface under it:
+//      the point and its crack edges are dropped;
 //   2. re-tile the new surface (Turk) with the crack points fixed and the crack edges as
 //      fixed edges: an edge the triangulation lost is restored by flipping the quad of the
 //      two triangles between its ends (RetileOptions::fixedEdges); one that no flip restores

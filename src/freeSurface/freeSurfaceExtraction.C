@@ -19,10 +19,17 @@ using namespace Foam;
 // How far values are kept off the iso value (alpha is of order 1)
 const scalar offIso = 1e-6;
 
-// A field of the current time; FatalError naming it when it is not there
+// A field of the current time: the registered one (a function object in a
+// running solver), else read from the time folder; FatalError naming it when
+// it is not there
 template<class FieldType>
 tmp<FieldType> readField(const fvMesh& mesh, const word& name)
 {
+    if (mesh.foundObject<FieldType>(name))
+    {
+        return tmp<FieldType>(mesh.lookupObject<FieldType>(name));
+    }
+
     IOobject io
     (
         name,

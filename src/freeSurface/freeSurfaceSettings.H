@@ -5,8 +5,10 @@ Class
     Foam::freeSurfaceSettings
 
 Description
-    The settings of foamFreeSurface, read from system/freeSurfaceDict (every
-    keyword optional; a missing file gives the defaults):
+    The settings of the free-surface extraction, read from
+    system/freeSurfaceDict (foamFreeSurface) or system/surfaceCracksDict (the
+    surfaceCracks function object); every keyword optional, a missing file
+    gives the defaults:
 
     \verbatim
     field           alpha.sand;   // default: alpha.<phase>, phase from
@@ -52,6 +54,9 @@ public:
 
     static const Enum<stressType> stressTypeNames;
 
+    //- The dictionary the settings come from (in system/)
+    word dictName;
+
     //- Volume fraction field of the dense phase
     word alphaName;
 
@@ -79,8 +84,12 @@ public:
     //- Write OBJ beside the VTP
     bool writeObj;
 
-    //- Read system/freeSurfaceDict (or use the defaults) of the case
-    explicit freeSurfaceSettings(const Time& runTime);
+    //- Read system/<dictName> (or use the defaults) of the case
+    explicit freeSurfaceSettings
+    (
+        const Time& runTime,
+        const word& dictName = "freeSurfaceDict"
+    );
 
     //- The density for the strainRate stress (from the settings or
     //  constant/transportProperties); FatalIOError if neither has it

@@ -52,8 +52,13 @@ Foam::dictionary readOptionalDict
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::freeSurfaceSettings::freeSurfaceSettings(const Time& runTime)
+Foam::freeSurfaceSettings::freeSurfaceSettings
+(
+    const Time& runTime,
+    const word& dictName
+)
 :
+    dictName(dictName),
     alphaName(),
     isoValue(0.5),
     velocityName("U"),
@@ -66,12 +71,12 @@ Foam::freeSurfaceSettings::freeSurfaceSettings(const Time& runTime)
 {
     const dictionary dict
     (
-        readOptionalDict(runTime, "freeSurfaceDict", runTime.system())
+        readOptionalDict(runTime, dictName, runTime.system())
     );
 
     if (dict.empty())
     {
-        Info<< "No system/freeSurfaceDict: using the defaults" << nl;
+        Info<< "No system/" << dictName << ": using the defaults" << nl;
     }
 
     if (!dict.readIfPresent("field", alphaName))
@@ -89,7 +94,7 @@ Foam::freeSurfaceSettings::freeSurfaceSettings(const Time& runTime)
         if (!rheology.readIfPresent("phase", phase))
         {
             FatalIOErrorInFunction(dict)
-                << "No 'field' in system/freeSurfaceDict and no 'phase' in "
+                << "No 'field' in system/" << dictName << " and no 'phase' in "
                 << "constant/rheologyProperties: name the volume fraction "
                 << "field of the dense phase with 'field'"
                 << exit(FatalIOError);
@@ -165,7 +170,7 @@ Foam::scalar Foam::freeSurfaceSettings::denseDensity(const Time& runTime) const
     {
         FatalIOErrorInFunction(transport)
             << "stress strainRate needs the density of phase '" << phase
-            << "': give 'rho' in system/freeSurfaceDict or "
+            << "': give 'rho' in system/" << dictName << " or "
             << phase << " { rho ...; } in constant/transportProperties"
             << exit(FatalIOError);
     }

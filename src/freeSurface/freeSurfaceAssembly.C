@@ -189,14 +189,14 @@ void Foam::writeFreeSurface
 }
 
 
-void Foam::writeFreeSurfaceSeries(const fileName& dir)
+void Foam::writeFreeSurfaceSeries(const fileName& dir, const word& file)
 {
-    // Every time folder holding a surface.vtp, in time order
+    // Every time folder holding the file, in time order
     List<std::pair<scalar, word>> entries;
     for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
     {
         scalar t = 0;
-        if (readScalar(sub, t) && isFile(dir/sub/"surface.vtp"))
+        if (readScalar(sub, t) && isFile(dir/sub/file))
         {
             entries.append(std::make_pair(t, word(sub)));
         }
@@ -204,7 +204,7 @@ void Foam::writeFreeSurfaceSeries(const fileName& dir)
     std::sort(entries.begin(), entries.end());
 
     // ParaView's JSON file series format, written then renamed into place
-    const fileName series(dir/"surface.vtp.series");
+    const fileName series(dir/(file + ".series"));
     const fileName tmpFile(series + ".tmp");
     {
         OFstream os(tmpFile);
@@ -214,7 +214,7 @@ void Foam::writeFreeSurfaceSeries(const fileName& dir)
         forAll(entries, i)
         {
             os  << "    { \"name\" : \"" << entries[i].second.c_str()
-                << "/surface.vtp\", \"time\" : " << setprecision(15)
+                << "/" << file.c_str() << "\", \"time\" : " << setprecision(15)
                 << entries[i].first << " }"
                 << (i + 1 < entries.size() ? "," : "") << nl;
         }

@@ -48,8 +48,13 @@ void writeFreeSurface
     const fileName& file
 );
 
-//- Rewrite dir/surface.vtp.series listing every <time>/surface.vtp in dir
-void writeFreeSurfaceSeries(const fileName& dir);
+//- Rewrite dir/<file>.series (ParaView's file series) listing every
+//  <time>/<file> in dir
+void writeFreeSurfaceSeries
+(
+    const fileName& dir,
+    const word& file = "surface.vtp"
+);
 
 } // End namespace Foam
 

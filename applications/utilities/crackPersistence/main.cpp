@@ -1,0 +1,96 @@
+// crackPersistence: how much of one frame's cracks the next frame still has (thesis 3.5).
+#include "crevasse/surface/io.hpp"
+#include "crevasse/surface/topology.hpp"
+#include "crevasse/tracking/crackTracker.hpp"
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace crevasse;
+
+namespace {
+
+const char* kUsage = R"(Usage: crackPersistence PREVIOUS NEXT SURFACE [-dt DT] [-edges K]
+
+PREVIOUS and NEXT are the cracks (line cells, e.g. postProcessing/surfaceCracks/<time>/
+cracks.vtp) of two consecutive frames, SURFACE the surface of the NEXT frame. The crack
+points of PREVIOUS are moved by DT times their point field U (default DT 0: not moved);
+prints the fraction of the PREVIOUS crack length that lies within K (default 2) mean edge
+lengths of SURFACE from a crack of NEXT:
+
+    persistence <fraction> previousLength <L> nextLength <L> distance <d>
+
+Errors: "Error: <file>: <what>" on stderr, exit code 1.
+)";
+
+[[noreturn]] void usageError(const std::string& what) {
+    std::cerr << "Error: " << what << "\n(crackPersistence -help for usage)\n";
+    std::exit(1);
+}
+
+double number(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v >= 0)) usageError(option + ": '" + text + "' is not a number >= 0");
+    return v;
+}
+
+double lineLength(const TriangleMesh& m) {
+    double sum = 0;
+    for (const Segment& l : m.lines) sum += (m.points[l[1]] - m.points[l[0]]).norm();
+    return sum;
+}
+
+double meanEdgeLength(const TriangleMesh& m) {
+    const EdgeTable table = buildEdgeTable(m);
+    double sum = 0;
+    for (const EdgeKey& e : table.edges) sum += (m.points[e.b] - m.points[e.a]).norm();
+    return table.edges.empty() ? 0.0 : sum / double(table.edges.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> files;
+    double dt = 0, edges = 2;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError("option " + a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "-help" || a == "--help" || a == "-h") {
+            std::cout << kUsage;
+            return 0;
+        } else if (a == "-dt") {
+            dt = number(a, value());
+        } else if (a == "-edges") {
+            edges = number(a, value());
+        } else if (!a.empty() && a[0] == '-') {
+            usageError("unknown option " + a);
+        } else {
+            files.push_back(a);
+        }
+    }
+    if (files.size() != 3) usageError("expected PREVIOUS, NEXT and SURFACE");
+    std::string context;
+    try {
+        context = files[0];
+        const TriangleMesh previous = readMesh(files[0]);
+        context = files[1];
+        const TriangleMesh next = readMesh(files[1]);
+        context = files[2];
+        const TriangleMesh surface = readMesh(files[2]);
+        if (surface.empty()) throw std::runtime_error("no triangles");
+        const double distance = edges * meanEdgeLength(surface);
+        const double fraction = tracking::persistentCrackFraction(previous, next, dt, distance);
+        std::cout << "persistence " << fraction << " previousLength " << lineLength(previous) << " nextLength "
+                  << lineLength(next) << " distance " << distance << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "Error: " << context << ": " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

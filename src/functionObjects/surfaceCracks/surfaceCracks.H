@@ -1,0 +1,155 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: surface cracks through an animation
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::surfaceCracks
+
+Group
+    grpCrevasseFunctionObjects
+
+Description
+    Surface cracks of the dense phase, carried from frame to frame (thesis
+    3.5, 3.6). At each of its times (writeControl; default the write times)
+    the free surface is extracted (as foamFreeSurface does), the cracks of
+    the previous frame are advected with the surface velocity between the
+    two times and projected onto the new surface, the surface is re-tiled
+    with the crack points fixed, lost crack edges are restored, the cracks
+    are reopened and grown with this time's stress
+    (crevasse::tracking::CrackTracker).
+
+    Writes, per time, to postProcessing/<name>/<time>/:
+        surface.vtp     the cut surface (point fields U, crackDistance,
+                        crackTip; triangle fields stress, crackStress)
+        cracks.vtp      the crack edges as lines (point field U; line fields
+                        crackId, crackLength)
+        cracks.state    the crack points, edges, tips and velocities, from
+                        which a later run continues
+    and postProcessing/<name>/surface.vtp.series and cracks.vtp.series,
+    which ParaView plays as an animation.
+
+    Restart: on construction the state of the latest time in
+    postProcessing/<name> that is not after the start time is read back, so a
+    restarted run continues with the same cracks.
+
+    Runs in parallel: each processor extracts its piece, the master welds
+    them and carries the cracks.
+
+Usage
+    In system/controlDict:
+    \verbatim
+    functions
+    {
+        surfaceCracks
+        {
+            type            surfaceCracks;
+            libs            ("libcrevasseSurfaceCracks.so");
+            writeControl    writeTime;
+            dict            surfaceCracksDict;  // in system/ (default)
+        }
+    }
+    \endverbatim
+
+    system/surfaceCracksDict: the surface keywords of system/freeSurfaceDict
+    (field, isoValue, velocity, stress, ...; freeSurfaceSettings.H) and the
+    sub-dictionaries retile, cracks and tracking (docs/surfaceCracks.md).
+
+    foamSurfaceCracks applies the same to the written times of a case.
+
+SourceFiles
+    surfaceCracks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_surfaceCracks_H
+#define functionObjects_surfaceCracks_H
+
+#include "fvMeshFunctionObject.H"
+#include "freeSurfaceSettings.H"
+#include "autoPtr.H"
+
+#include "crevasse/tracking/crackTracker.hpp"
+
+#include <memory>
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class surfaceCracks
+:
+    public fvMeshFunctionObject
+{
+    // Private Data
+
+        //- The settings dictionary, in system/
+        word dictName_;
+
+        //- Free-surface extraction settings (from the same dictionary)
+        autoPtr<freeSurfaceSettings> settings_;
+
+        //- The crack tracker (master only)
+        std::unique_ptr<crevasse::tracking::CrackTracker> tracker_;
+
+        //- postProcessing/<name>
+        fileName outputDir_;
+
+
+    // Private Member Functions
+
+        //- The latest time in outputDir_ with a state file, not after
+        //  (inclusive) or before (not inclusive) the given time; -1 if none
+        word stateTimeName(const scalar time, const bool inclusive) const;
+
+        surfaceCracks(const surfaceCracks&) = delete;
+        void operator=(const surfaceCracks&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("surfaceCracks");
+
+
+    // Constructors
+
+        surfaceCracks
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~surfaceCracks();
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Nothing: the frames are made at the write times
+        virtual bool execute();
+
+        //- Make the frame of the current time
+        virtual bool write();
+
+        //- Drop the cracks and continue from the state of the latest time
+        //  before (strictly, or not after) the given one if there is one;
+        //  returns whether there was
+        bool restartFrom(const scalar time, const bool inclusive);
+
+        //- Make and write the frame of the current time (skipped when it is
+        //  not after the last frame's)
+        void writeFrame();
+};
+
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
