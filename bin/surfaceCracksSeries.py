@@ -117,6 +117,8 @@ def read_polydata(path):
     vtk.vtkOutputWindow.SetInstance(messages)
     verbosity = vtk.vtkLogger.GetCurrentVerbosityCutoff()
     vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
+    warnings = vtk.vtkObject.GetGlobalWarningDisplay()
+    vtk.vtkObject.GlobalWarningDisplayOn()      # errors are only reported when it is on
     failed = []
     reader = vtk.vtkXMLPolyDataReader()
     reader.AddObserver("ErrorEvent", lambda caller, event: failed.append(event))
@@ -126,6 +128,7 @@ def read_polydata(path):
     finally:
         vtk.vtkOutputWindow.SetInstance(previous)
         vtk.vtkLogger.SetStderrVerbosity(verbosity)
+        vtk.vtkObject.SetGlobalWarningDisplay(warnings)
     output = reader.GetOutput()
     if failed or "ERROR" in messages.GetOutput() or output is None:
         raise SeriesError(f"cannot read {path}: {_first_error(messages.GetOutput())}")
