@@ -10,7 +10,7 @@ DIR/postProcessing/surfaceCracks/ gets <time>/surface.vtp, <time>/cracks.vtp and
 (capped at 1, the full width), sampled on the surface; one line cell per edge. Point
 crackDistance is the 3D distance to the nearest crack edge (a large value with no cracks).
 -emptyTimes: the surface has no cells there (and no cracks); -noCracksFileTimes: no
-cracks.vtp there (the series still lists it). Prints one line per frame:
+cracks.vtp there (and no entry in cracks.vtp.series). Prints one line per frame:
 "time cells crackCells halfLength".
 """
 import math
@@ -185,7 +185,8 @@ def main(argv):
         if time not in no_file:
             write(crack_mesh, os.path.join(out, name, "cracks.vtp"))
         surfaces.append((time, f"{name}/surface.vtp"))
-        crack_files.append((time, f"{name}/cracks.vtp"))
+        if time not in no_file:
+            crack_files.append((time, f"{name}/cracks.vtp"))
         print(f"{time:g} {mesh.GetNumberOfCells()} {crack_mesh.GetNumberOfCells() if time not in no_file else 0}"
               f" {half_length if lines else 0:g}")
     write_series(os.path.join(out, "surface.vtp.series"), surfaces)
