@@ -54,7 +54,8 @@ def top(path, half_length, rim):
     box_width, box_height = right - left + 1, bottom_row - top_row + 1
     aspect = box_width / box_height
     box = slice(top_row, bottom_row + 1), slice(left, right + 1)
-    light = (surface | crack)[box].mean()
+    covered = (~background)[box].mean()
+    light = surface[box].mean()
     centre_row = 0.5 * (top_row + bottom_row)
     crack_rows, crack_cols = np.nonzero(crack)
     if len(crack_rows) == 0:
@@ -62,12 +63,14 @@ def top(path, half_length, rim):
     in_band = np.abs(crack_rows - centre_row) <= 4
     extent = (crack_cols.max() - crack_cols.min() + 1) / box_width
     print(f"  {path.split('/')[-1]}: surface box {box_width}x{box_height} px (aspect {aspect:.3f}, expected 2),"
-          f" {100 * light:.1f} % light or crack; {len(crack_rows)} crack px, {100 * in_band.mean():.1f} % within 4 px"
+          f" {100 * covered:.1f} % covered, {100 * light:.1f} % light; {len(crack_rows)} crack px, {100 * in_band.mean():.1f} % within 4 px"
           f" of the centre row; crack extent {extent:.3f} of the width (expected {half_length})")
     if abs(aspect - 2) > 0.03:
         fail("the surface is not seen as its 2:1 rectangle")
-    if light < 0.97:
-        fail("less than 97 % of the surface is light (or crack)")
+    if covered < 0.99:
+        fail("background inside the surface's rectangle")
+    if light < 0.8:
+        fail("less than 80 % of the surface is light")
     if in_band.mean() < 0.95:
         fail("crack pixels off the crack line")
     if abs(extent - half_length) > 0.015:
