@@ -13,7 +13,6 @@ crackDistance is the 3D distance to the nearest crack edge (a large value with n
 cracks.vtp there (and no entry in cracks.vtp.series). Prints one line per frame:
 "time cells crackCells halfLength".
 """
-import math
 import os
 import sys
 
