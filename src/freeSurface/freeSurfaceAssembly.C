@@ -96,7 +96,7 @@ crevasse::TriangleMesh Foam::gatherFreeSurface
             piece.pointVelocity,
             piece.triangleStress
         );
-        return mesh;
+        return crevasse::canonicalOrder(mesh, weldTolerance);
     }
 
     const label nProcs = Pstream::nProcs();
@@ -134,8 +134,14 @@ crevasse::TriangleMesh Foam::gatherFreeSurface
     }
 
     // The same iso point computed on both sides of a processor face differs
-    // by round-off only; distinct iso points are much further apart
-    return crevasse::weldPoints(mesh, weldTolerance);
+    // by round-off only; distinct iso points are much further apart. In the
+    // order of its geometry the surface is the same however the case is
+    // decomposed, and so is everything made from it (re-tiling, cracks).
+    return crevasse::canonicalOrder
+    (
+        crevasse::weldPoints(mesh, weldTolerance),
+        weldTolerance
+    );
 }
 
 

@@ -5,8 +5,10 @@ Description
     The boundary between OpenFOAM and the geometry side: the pieces of the
     surface (one per processor) are gathered to the master, joined into one
     crevasse::TriangleMesh (point field "U", triangle field "stress") and
-    their coincident processor-boundary points welded (crevasse::weldPoints),
-    then checked and written through the surface library (writeMesh).
+    their coincident processor-boundary points welded (crevasse::weldPoints)
+    and put in the order of their geometry (crevasse::canonicalOrder: the
+    same surface in serial and on any number of processors), then checked
+    and written through the surface library (writeMesh).
 
 SourceFiles
     freeSurfaceAssembly.C

@@ -68,14 +68,14 @@ int main(int argc, char *argv[])
     dictionary functionDict;
     functionDict.add("type", functionObjects::surfaceCracks::typeName);
     functionDict.add("dict", args.opt<word>("dict", "surfaceCracksDict"));
+    functionDict.add("restart", false);
 
     runTime.setTime(timeDirs[0], 0);
     functionObjects::surfaceCracks cracks("surfaceCracks", runTime, functionDict);
-    // A run from the first selected time on: its frame is made again
-    cracks.restartFrom(timeDirs[0].value(), false);
-    if (args.found("fresh"))
+    if (!args.found("fresh"))
     {
-        cracks.restartFrom(-GREAT, false);
+        // The first selected time's frame is made again, from the one before
+        cracks.restartFrom(timeDirs[0].value(), false);
     }
 
     forAll(timeDirs, timei)

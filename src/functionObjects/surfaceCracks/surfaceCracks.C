@@ -6,6 +6,7 @@
 #include "freeSurfaceExtraction.H"
 #include "freeSurfaceAssembly.H"
 #include "clockTime.H"
+#include "interpolationCellPoint.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -64,10 +65,16 @@ Foam::functionObjects::surfaceCracks::surfaceCracks
     dictName_("surfaceCracksDict"),
     settings_(),
     tracker_(),
-    outputDir_(runTime.globalPath()/"postProcessing"/name)
+    outputDir_(runTime.globalPath()/"postProcessing"/name),
+    advectEveryStep_(true),
+    search_(),
+    crackPointCells_()
 {
     read(dict);
-    restartFrom(runTime.value(), true);
+    if (dict.lookupOrDefault<bool>("restart", true))
+    {
+        restartFrom(runTime.value(), true);
+    }
 }
 
 
@@ -83,6 +90,7 @@ bool Foam::functionObjects::surfaceCracks::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     dict.readIfPresent("dict", dictName_);
+    advectEveryStep_ = dict.lookupOrDefault<bool>("advectEveryStep", true);
 
     settings_.reset(new freeSurfaceSettings(time_, dictName_));
 
@@ -147,8 +155,108 @@ bool Foam::functionObjects::surfaceCracks::restartFrom
 }
 
 
+void Foam::functionObjects::surfaceCracks::advectCrackPoints()
+{
+    List<point> points;
+    if (Pstream::master() && tracker_->hasState())
+    {
+        for (const crevasse::Vec3& p : tracker_->crackPoints())
+        {
+            points.append(point(p.x(), p.y(), p.z()));
+        }
+    }
+    Pstream::scatter(points);
+    if (points.empty())
+    {
+        return;
+    }
+    // A frame changes the crack points: the old cells are no start then
+    if (crackPointCells_.size() != points.size())
+    {
+        crackPointCells_ = labelList(points.size(), -1);
+    }
+
+    // The crack points move with the dense phase: alpha U / alpha, so that
+    // the air beside the surface (fast in a slump) does not drag them off it
+    const volVectorField& U =
+        mesh_.lookupObject<volVectorField>(settings_->velocityName);
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(settings_->alphaName);
+    const volVectorField alphaU("alphaU", alpha*U);
+    const interpolationCellPoint<vector> interpolateAlphaU(alphaU);
+    const interpolationCellPoint<scalar> interpolateAlpha(alpha);
+    const interpolationCellPoint<vector> interpolateU(U);
+    if (!search_.valid())
+    {
+        search_.reset(new meshSearch(mesh_));
+    }
+
+    // Each processor samples the points in its cells; a point on a processor
+    // face may be found twice: the mean is taken
+    List<vector> velocity(points.size(), Zero);
+    labelList found(points.size(), 0);
+    forAll(points, i)
+    {
+        // A walk from the last cell, else the tree: the walk can stop at a
+        // wall of a non-convex domain
+        label celli = -1;
+        if (crackPointCells_[i] >= 0)
+        {
+            celli = search_->findCell(points[i], crackPointCells_[i], true);
+        }
+        if (celli < 0)
+        {
+            celli = search_->findCell(points[i], -1, true);
+        }
+        crackPointCells_[i] = celli;
+        if (celli >= 0)
+        {
+            const scalar a = interpolateAlpha.interpolate(points[i], celli);
+            velocity[i] =
+                a > 0.01
+              ? interpolateAlphaU.interpolate(points[i], celli)/a
+              : interpolateU.interpolate(points[i], celli);
+            found[i] = 1;
+        }
+    }
+    Pstream::listCombineGather(velocity, plusEqOp<vector>());
+    Pstream::listCombineGather(found, plusEqOp<label>());
+
+    if (Pstream::master())
+    {
+        // Points outside the mesh (none are expected) stay where they are
+        const scalar dt = time_.deltaTValue();
+        std::vector<crevasse::Vec3> positions(points.size()), velocities(points.size());
+        forAll(points, i)
+        {
+            const vector u = found[i] ? velocity[i]/found[i] : vector::zero;
+            const point p = points[i] + dt*u;
+            positions[i] = crevasse::Vec3(p.x(), p.y(), p.z());
+            velocities[i] = crevasse::Vec3(u.x(), u.y(), u.z());
+        }
+        try
+        {
+            tracker_->moveCrackPoints(positions, velocities, time_.value());
+        }
+        catch (const std::exception& error)
+        {
+            FatalErrorInFunction << error.what() << exit(FatalError);
+        }
+    }
+}
+
+
 bool Foam::functionObjects::surfaceCracks::execute()
 {
+    if
+    (
+        advectEveryStep_
+     && mesh_.foundObject<volVectorField>(settings_->velocityName)
+     && mesh_.foundObject<volScalarField>(settings_->alphaName)
+    )
+    {
+        advectCrackPoints();
+    }
     return true;
 }
 
@@ -188,6 +296,8 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
         gatherFreeSurface(piece, weldTolerance)
     );
     const scalar extractTime = clock.timeIncrement();
+    // The frame makes new crack points
+    crackPointCells_.clear();
 
     if (!Pstream::master())
     {
@@ -206,6 +316,7 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
             << exit(FatalError);
     }
     const crevasse::tracking::FrameStatistics& stats = frame.statistics;
+    clock.timeIncrement();  // the tracker timed its own phases
 
     const fileName timeDir(outputDir_/time_.timeName());
     writeFreeSurface(frame.surface, timeDir/"surface.vtp");
@@ -231,7 +342,8 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
         << ", missing " << stats.missingEdges << ")" << nl
         << "    grown: " << stats.splits << " splits, " << stats.cracks
         << " cracks, length " << stats.crackLength << nl
-        << "    surface: " << stats.vertices << " vertices re-tiled, "
+        << "    surface: " << label(surface.triangles.size())
+        << " triangles extracted, " << stats.vertices << " vertices re-tiled, "
         << stats.triangles << " triangles cut, edge length "
         << stats.expectedEdgeLength << nl
         << "    seconds: extract " << extractTime;

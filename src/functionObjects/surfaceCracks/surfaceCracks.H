@@ -27,6 +27,15 @@ Description
     and postProcessing/<name>/surface.vtp.series and cracks.vtp.series,
     which ParaView plays as an animation.
 
+    Advection: inside a solver the crack points move with the velocity field
+    every time step, with the dense phase's velocity alpha U / alpha
+    (interpolationCellPoint at the points; forward Euler over each step), so
+    the cracks follow the flow between the frames however it changes; the
+    frame then only projects them onto the new surface.
+    Applied to written times (foamSurfaceCracks), or with
+    advectEveryStep false, they move with the surface velocities of the two
+    frames (Heun's method over the interval).
+
     Restart: on construction the state of the latest time in
     postProcessing/<name> that is not after the start time is read back, so a
     restarted run continues with the same cracks.
@@ -45,6 +54,9 @@ Usage
             libs            ("libcrevasseSurfaceCracks.so");
             writeControl    writeTime;
             dict            surfaceCracksDict;  // in system/ (default)
+            advectEveryStep true;               // default
+            restart         true;               // default: continue the cracks
+                                                // of an earlier run
         }
     }
     \endverbatim
@@ -65,6 +77,7 @@ SourceFiles
 
 #include "fvMeshFunctionObject.H"
 #include "freeSurfaceSettings.H"
+#include "meshSearch.H"
 #include "autoPtr.H"
 
 #include "crevasse/tracking/crackTracker.hpp"
@@ -94,12 +107,25 @@ class surfaceCracks
         //- postProcessing/<name>
         fileName outputDir_;
 
+        //- Move the crack points with the velocity field every time step
+        bool advectEveryStep_;
+
+        //- Cell search for the advection (built on first use)
+        autoPtr<meshSearch> search_;
+
+        //- Cell of each crack point in the last step (-1: not on this
+        //  processor), the start of the next search
+        labelList crackPointCells_;
+
 
     // Private Member Functions
 
         //- The latest time in outputDir_ with a state file, not after
         //  (inclusive) or before (not inclusive) the given time; -1 if none
         word stateTimeName(const scalar time, const bool inclusive) const;
+
+        //- Move the crack points over the last time step
+        void advectCrackPoints();
 
         surfaceCracks(const surfaceCracks&) = delete;
         void operator=(const surfaceCracks&) = delete;
@@ -130,7 +156,7 @@ public:
         //- Read the settings
         virtual bool read(const dictionary& dict);
 
-        //- Nothing: the frames are made at the write times
+        //- Move the crack points with the velocity field (every time step)
         virtual bool execute();
 
         //- Make the frame of the current time

@@ -1,6 +1,9 @@
 #include "crevasse/surface/weld.hpp"
 
+#include <algorithm>
 #include <array>
+#include <numeric>
+#include <tuple>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -166,6 +169,67 @@ TriangleMesh weldPoints(const TriangleMesh& mesh, double tolerance, std::vector<
     }
     keepWhereValid(result.lines, result.lineData, keep);
     if (oldToNew) *oldToNew = target;
+    return result;
+}
+
+namespace {
+
+// Field values reordered: out[k] = in[order[k]].
+FieldMap permuteFields(const FieldMap& fields, const std::vector<int>& order) {
+    FieldMap out;
+    for (const auto& [name, field] : fields) {
+        const int nc = field.components();
+        Field f = makeField(field.kind, order.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+            for (int c = 0; c < nc; ++c) f.values[k * nc + c] = field.values[std::size_t(order[k]) * nc + c];
+        out[name] = std::move(f);
+    }
+    return out;
+}
+
+// Cells (triangles or lines) renumbered through newIndex, rotated to start at their lowest
+// point, and the permutation that sorts them.
+template <std::size_t N>
+std::vector<int> sortedCells(std::vector<std::array<int, N>>& cells, const std::vector<int>& newIndex) {
+    for (auto& cell : cells) {
+        for (int& p : cell) p = newIndex[p];
+        if (N == 3) std::rotate(cell.begin(), std::min_element(cell.begin(), cell.end()), cell.end());
+    }
+    std::vector<int> order(cells.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cells[a] < cells[b]; });
+    std::vector<std::array<int, N>> sorted(cells.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = cells[order[k]];
+    cells = std::move(sorted);
+    return order;
+}
+
+}  // namespace
+
+TriangleMesh canonicalOrder(const TriangleMesh& mesh, double quantum) {
+    if (!(quantum > 0.0)) throw std::invalid_argument("canonicalOrder: quantum must be positive");
+    const std::size_t n = mesh.points.size();
+    std::vector<std::array<double, 3>> rounded(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) rounded[i][k] = std::round(mesh.points[i][k] / quantum);
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const Vec3 &pa = mesh.points[a], &pb = mesh.points[b];
+        return std::tie(rounded[a][0], rounded[a][1], rounded[a][2], pa.x(), pa.y(), pa.z()) <
+               std::tie(rounded[b][0], rounded[b][1], rounded[b][2], pb.x(), pb.y(), pb.z());
+    });
+    std::vector<int> newIndex(n);
+    for (std::size_t k = 0; k < n; ++k) newIndex[order[k]] = int(k);
+
+    TriangleMesh result;
+    result.points.resize(n);
+    for (std::size_t k = 0; k < n; ++k) result.points[k] = mesh.points[order[k]];
+    result.pointData = permuteFields(mesh.pointData, order);
+    result.triangles = mesh.triangles;
+    result.triangleData = permuteFields(mesh.triangleData, sortedCells(result.triangles, newIndex));
+    result.lines = mesh.lines;
+    result.lineData = permuteFields(mesh.lineData, sortedCells(result.lines, newIndex));
     return result;
 }
 

@@ -224,8 +224,9 @@ struct CrackTracker::Impl {
     Settings settings;
     bool hasState = false;
     double time = 0;
-    CrackSet cracks;               // of the last frame
+    CrackSet cracks;               // of the last frame, its points moved to advectedTime
     std::vector<Vec3> velocity;    // at cracks.points
+    double advectedTime = 0;
 };
 
 CrackTracker::CrackTracker(const std::string& dictionaryFile) : impl_(new Impl) {
@@ -238,9 +239,26 @@ CrackTracker::~CrackTracker() = default;
 bool CrackTracker::hasState() const { return impl_->hasState; }
 double CrackTracker::stateTime() const { return impl_->time; }
 
+std::vector<Vec3> CrackTracker::crackPoints() const { return impl_->cracks.points; }
+
+void CrackTracker::moveCrackPoints(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities,
+                                   double time) {
+    Impl& m = *impl_;
+    if (positions.size() != m.cracks.points.size() || velocities.size() != m.cracks.points.size())
+        throw TrackerError("moveCrackPoints: " + std::to_string(positions.size()) + " positions and " +
+                           std::to_string(velocities.size()) + " velocities for " +
+                           std::to_string(m.cracks.points.size()) + " crack points");
+    if (!m.hasState || time < m.advectedTime)
+        throw TrackerError("moveCrackPoints: time " + std::to_string(time) + " is before the crack points' time");
+    m.cracks.points = positions;
+    m.velocity = velocities;
+    m.advectedTime = time;
+}
+
 void CrackTracker::clearState() {
     impl_->hasState = false;
     impl_->time = 0;
+    impl_->advectedTime = 0;
     impl_->cracks = CrackSet();
     impl_->velocity.clear();
 }
@@ -281,7 +299,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
         m.cracks = CrackSet();
         m.velocity.clear();
         m.hasState = true;
-        m.time = time;
+        m.time = m.advectedTime = time;
         return frame;
     }
 
@@ -293,7 +311,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     std::vector<int> fixedOfPoint(m.cracks.points.size(), -1);
     {
         const SurfaceDistance onSurface(surface);
-        const double dt = m.hasState ? time - m.time : 0.0;
+        const double dt = m.hasState ? time - m.advectedTime : 0.0;
         for (std::size_t i = 0; i < m.cracks.points.size(); ++i) {
             const Vec3& x = m.cracks.points[i];
             const Vec3& uOld = m.velocity[i];
@@ -406,14 +424,15 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
         }
     }
     m.hasState = true;
-    m.time = time;
+    m.time = m.advectedTime = time;
     lap("output");
     return frame;
 }
 
 // State file:
 //   crevasseCrackTracker 1
-//   time T
+//   time T              of the frame
+//   advectedTime T      of the crack points' positions (moveCrackPoints)
 //   velocities N        then N lines "ux uy uz", one per crack point
 //   crackSet            the rest is the crack set (crevasse/cracks/output.hpp)
 void CrackTracker::saveState(const std::string& path) const {
@@ -422,6 +441,7 @@ void CrackTracker::saveState(const std::string& path) const {
     os << std::setprecision(17);
     os << "crevasseCrackTracker 1\n";
     os << "time " << m.time << "\n";
+    os << "advectedTime " << m.advectedTime << "\n";
     os << "velocities " << m.velocity.size() << "\n";
     for (const Vec3& u : m.velocity) os << u.x() << ' ' << u.y() << ' ' << u.z() << "\n";
     os << "crackSet\n" << cracks::formatCrackSet(m.cracks);
@@ -464,6 +484,9 @@ void CrackTracker::loadState(const std::string& path) {
         fail("expected the header 'crevasseCrackTracker 1'");
     double time = 0;
     if (!(next("'time T'") >> word >> time) || word != "time" || !std::isfinite(time)) fail("expected 'time T'");
+    double advectedTime = 0;
+    if (!(next("'advectedTime T'") >> word >> advectedTime) || word != "advectedTime" || !(advectedTime >= time))
+        fail("expected 'advectedTime T' with T not before the time");
     long long count = -1;
     if (!(next("'velocities N'") >> word >> count) || word != "velocities" || count < 0) fail("expected 'velocities N'");
     std::vector<Vec3> velocity;
@@ -488,6 +511,7 @@ void CrackTracker::loadState(const std::string& path) {
     impl_->cracks = std::move(set);
     impl_->velocity = std::move(velocity);
     impl_->time = time;
+    impl_->advectedTime = advectedTime;
     impl_->hasState = true;
 }
 

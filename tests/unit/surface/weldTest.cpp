@@ -115,3 +115,25 @@ TEST(WeldPoints, HugeCoordinatesAndTinyToleranceTerminate) {
     weldPoints(m, 1e300, &map);
     EXPECT_EQ(map[2], map[3]);
 }
+
+TEST(CanonicalOrder, IndependentOfThePiecesOrder) {
+    // Two triangles sharing an edge, given in two different orders with their fields.
+    TriangleMesh a;
+    a.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)};
+    a.triangles = {{0, 1, 2}, {1, 3, 2}};
+    a.pointData["p"] = {FieldKind::scalar, {0, 1, 2, 3}};
+    a.triangleData["t"] = {FieldKind::scalar, {10, 20}};
+    TriangleMesh b;
+    b.points = {Vec3(1, 1, 0), Vec3(0, 1, 0) + Vec3(1e-17, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0)};
+    b.triangles = {{2, 0, 1}, {1, 3, 2}};  // the same triangles, rotated, other order
+    b.pointData["p"] = {FieldKind::scalar, {3, 2, 1, 0}};
+    b.triangleData["t"] = {FieldKind::scalar, {20, 10}};
+    const TriangleMesh ca = canonicalOrder(a, 1e-9), cb = canonicalOrder(b, 1e-9);
+    EXPECT_EQ(ca.triangles, cb.triangles);
+    EXPECT_EQ(ca.pointData.at("p").values, cb.pointData.at("p").values);
+    EXPECT_EQ(ca.triangleData.at("t").values, cb.triangleData.at("t").values);
+    for (std::size_t i = 0; i < ca.points.size(); ++i) EXPECT_NEAR((ca.points[i] - cb.points[i]).norm(), 0.0, 1e-16);
+    // Orientation kept: the normals are those of the input.
+    for (std::size_t t = 0; t < ca.triangles.size(); ++t) EXPECT_GT(triangleNormal(ca, int(t)).z(), 0.0);
+    EXPECT_THROW(canonicalOrder(a, 0.0), std::invalid_argument);
+}

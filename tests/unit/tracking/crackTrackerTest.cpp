@@ -182,14 +182,33 @@ TEST(CrackTracker, BadSettingsNameFileAndKeyword) {
 TEST(CrackTracker, BadStateNamesFileAndLine) {
     const std::string dict = writeFile("trackerStateDict", kSettings);
     CrackTracker tracker(dict);
-    const std::string bad = writeFile("trackerBadState", "crevasseCrackTracker 1\ntime 1\nvelocities 2\n0 0 0\nx y z\n");
+    const std::string bad = writeFile("trackerBadState", "crevasseCrackTracker 1\ntime 1\nadvectedTime 1\nvelocities 2\n0 0 0\nx y z\n");
     try {
         tracker.loadState(bad);
         FAIL() << "no error";
     } catch (const TrackerError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find(bad), std::string::npos) << what;
-        EXPECT_NE(what.find("line 5"), std::string::npos) << what;
+        EXPECT_NE(what.find("line 6"), std::string::npos) << what;
     }
     EXPECT_FALSE(tracker.hasState());
+}
+
+TEST(CrackTracker, CracksMovedBetweenFramesAreNotAdvectedAgain) {
+    const std::string dict = writeFile("trackerMoved", kSettings);
+    CrackTracker tracker(dict);
+    // The frame's velocity says nothing (zero): the solver moved the points itself.
+    const Vec3 shift(0.1, 0, 0);
+    const Frame first = tracker.advance(patch(Vec3::Zero(), Vec3::Zero(), 1.0), 0.0);
+    std::vector<Vec3> points = tracker.crackPoints();
+    ASSERT_FALSE(points.empty());
+    for (Vec3& p : points) p += shift;
+    tracker.moveCrackPoints(points, std::vector<Vec3>(points.size(), Vec3::Zero()), 1.0);
+    const Frame second = tracker.advance(patch(shift, Vec3::Zero(), 0.0), 1.0);
+    TriangleMesh moved = first.cracks;
+    for (Vec3& p : moved.points) p += shift;
+    const double h = second.statistics.expectedEdgeLength;
+    EXPECT_GE(persistentCrackFraction(moved, second.cracks, 0.0, 2 * h), 0.99);
+    points.push_back(Vec3::Zero());
+    EXPECT_THROW(tracker.moveCrackPoints(points, points, 2.0), TrackerError);  // not one per crack point
 }

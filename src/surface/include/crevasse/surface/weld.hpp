@@ -17,4 +17,12 @@ namespace crevasse {
 // point, its index in the result. Throws std::invalid_argument for a negative tolerance.
 TriangleMesh weldPoints(const TriangleMesh& mesh, double tolerance, std::vector<int>* oldToNew = nullptr);
 
+// The same mesh in an order that depends only on its geometry, not on how it was put
+// together (e.g. from how many processor pieces): points sorted by their coordinates
+// rounded to multiples of `quantum` (x, then y, then z; ties by the exact coordinates),
+// each triangle rotated to start at its lowest point (orientation kept) and the
+// triangles sorted, line cells likewise. Fields follow their points and cells.
+// Throws std::invalid_argument for a quantum that is not positive.
+TriangleMesh canonicalOrder(const TriangleMesh& mesh, double quantum);
+
 }  // namespace crevasse

@@ -2,7 +2,7 @@
 // of one surface from frame to frame. For each new frame (advance):
 //
 //   1. advect: every crack point of the previous frame moves with the surface velocity
-//      between the two times (Heun: x* = x + dt u_prev(x), projected onto the new surface,
+//      between the two times (from where moveCrackPoints put them, if it did; Heun: x* = x + dt u_prev(x), projected onto the new surface,
 //      then x' = x + dt/2 (u_prev(x) + u_new(x*))); the point is then projected onto the new
 //      surface. A point farther from it than lostDistance (x the expected edge length) plus
 //      the step's error estimate |x' - (x + dt u_prev(x))| has lost the surface under it:
@@ -81,6 +81,12 @@ public:
     // An empty surface drops every crack. Throws TrackerError (or the re-tiling / crack
     // errors) for surfaces it cannot work on.
     Frame advance(const TriangleMesh& surface, double time);
+
+    // The crack points of the last frame where they are now, and moving them: a solver
+    // moves them with its velocity field every time step (positions and velocities at
+    // `time`); the next advance() then advects only from `time` on.
+    std::vector<Vec3> crackPoints() const;
+    void moveCrackPoints(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double time);
 
     // Whether a frame (or a loaded state) exists, and its time.
     bool hasState() const;
