@@ -2,6 +2,7 @@
 
     analyse.py top PNG HALF_LENGTH [rim]   top view of the fixture with one crack along y = 0.5
     analyse.py pixels PNG                   prints "surface dark spread" counts
+    analyse.py box PNG                      prints the surface's rectangle "left right top bottom"
 
 Pixel classes: background = the colour of the bottom-right corner (within 3 levels);
 surface = not background, luminance > 150; crack = luminance < 60.
@@ -43,14 +44,18 @@ def fail(message):
     sys.exit(1)
 
 
+def surface_box(surface, crack):
+    """The surface's rectangle: rows and columns that are mostly surface (not the time label)."""
+    rows = np.nonzero((surface | crack).mean(axis=1) > 0.3)[0]
+    cols = np.nonzero((surface | crack).mean(axis=0) > 0.3)[0]
+    return cols.min(), cols.max(), rows.min(), rows.max()
+
+
 def top(path, half_length, rim):
     """One straight crack along y = 0.5 from x = 1 - h to 1 + h on the 2 x 1 surface."""
     rgb = read_png(path)
     background, surface, crack, luminance = classes(rgb)
-    # The surface's rectangle: rows and columns that are mostly surface (not the time label)
-    rows = np.nonzero((surface | crack).mean(axis=1) > 0.3)[0]
-    cols = np.nonzero((surface | crack).mean(axis=0) > 0.3)[0]
-    top_row, bottom_row, left, right = rows.min(), rows.max(), cols.min(), cols.max()
+    left, right, top_row, bottom_row = surface_box(surface, crack)
     box_width, box_height = right - left + 1, bottom_row - top_row + 1
     aspect = box_width / box_height
     box = slice(top_row, bottom_row + 1), slice(left, right + 1)
@@ -99,6 +104,9 @@ def pixels(path):
 if __name__ == "__main__":
     if len(sys.argv) >= 4 and sys.argv[1] == "top":
         top(sys.argv[2], float(sys.argv[3]), len(sys.argv) > 4 and sys.argv[4] == "rim")
+    elif len(sys.argv) == 3 and sys.argv[1] == "box":
+        background, surface, crack, luminance = classes(read_png(sys.argv[2]))
+        print(*surface_box(surface, crack))
     elif len(sys.argv) == 3 and sys.argv[1] == "pixels":
         pixels(sys.argv[2])
     else:

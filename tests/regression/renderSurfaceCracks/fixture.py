@@ -1,7 +1,7 @@
 """Write a surfaceCracks fixture: a wavy height-field surface with straight cracks.
 
     fixture.py DIR [-nx 80] [-ny 40] [-times 0.5,1,1.5] [-emptyTimes 0.5] [-noCracksFileTimes 1]
-                   [-cracks 1]
+                   [-cracks 1] [-drift 0]
 
 DIR/postProcessing/surfaceCracks/ gets <time>/surface.vtp, <time>/cracks.vtp and the two
 .series files in the layout of issue 8. The surface is z = 0.03 sin(2 pi x) cos(pi y) on
@@ -9,6 +9,8 @@ DIR/postProcessing/surfaceCracks/ gets <time>/surface.vtp, <time>/cracks.vtp and
 (0.5, then 0.25, 0.75, ...), centred at x = 1, with half length 0.5 + 0.25 i in frame i
 (capped at 1, the full width), sampled on the surface; one line cell per edge. Point
 crackDistance is the 3D distance to the nearest crack edge (a large value with no cracks).
+-drift DX moves
+frame i (surface and cracks) by i DX along x.
 -emptyTimes: the surface has no cells there (and no cracks); -noCracksFileTimes: no
 cracks.vtp there (and no entry in cracks.vtp.series). Prints one line per frame:
 "time cells crackCells halfLength".
@@ -152,6 +154,16 @@ def cracks(lines):
     return mesh
 
 
+def moved(polydata, dx):
+    transform = vtk.vtkTransform()
+    transform.Translate(dx, 0, 0)
+    mover = vtk.vtkTransformPolyDataFilter()
+    mover.SetTransform(transform)
+    mover.SetInputData(polydata)
+    mover.Update()
+    return mover.GetOutput()
+
+
 def time_name(time):
     return f"{time:g}"
 
@@ -160,7 +172,7 @@ def main(argv):
     if not argv:
         sys.exit(__doc__)
     options = {"-nx": "80", "-ny": "40", "-times": "0.5,1,1.5", "-emptyTimes": "",
-               "-noCracksFileTimes": "", "-cracks": "1"}
+               "-noCracksFileTimes": "", "-cracks": "1", "-drift": "0"}
     root, rest = argv[0], argv[1:]
     while rest:
         if rest[0] not in options or len(rest) < 2:
@@ -179,8 +191,11 @@ def main(argv):
         half_length = min(1.0, 0.5 + 0.25 * frame)
         lines = [] if time in empty else crack_lines(int(options["-cracks"]), half_length)
         mesh = empty_surface() if time in empty else surface(int(options["-nx"]), int(options["-ny"]), lines)
-        write(mesh, os.path.join(out, name, "surface.vtp"))
         crack_mesh = cracks(lines)
+        shift = frame * float(options["-drift"])
+        if shift:
+            mesh, crack_mesh = moved(mesh, shift), moved(crack_mesh, shift)
+        write(mesh, os.path.join(out, name, "surface.vtp"))
         if time not in no_file:
             write(crack_mesh, os.path.join(out, name, "cracks.vtp"))
         surfaces.append((time, f"{name}/surface.vtp"))
