@@ -15,7 +15,10 @@ Description
     - elastic strain transport with a plastic flow rule
       (Goktekin, Bargteil & O'Brien 2004);
     - Mohr-Coulomb rigid regions projected to rigid-body motion, and
-      internal friction in the plastic regions (Zhu & Bridson 2005).
+      internal friction in the plastic regions (Zhu & Bridson 2005);
+    - optionally the temperature of the dense phase, cooled at its free
+      surface, with temperature-dependent modulus, yield strain and
+      cohesion (a lava crust; docs/lava.md).
 
     The rheology is read from constant/rheologyProperties. With every model
     inactive the solver reproduces interFoam on a static mesh.
@@ -119,9 +122,10 @@ int main(int argc, char *argv[])
             }
         }
 
-        // Elastic strain and plastic flow, rigid regions
+        // Temperature; elastic strain and plastic flow, rigid regions
         if (rheology.active())
         {
+            #include "TEqn.H"
             rheology.correct();
         }
 

@@ -165,6 +165,57 @@ Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
 }
 
 
+Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceModulus() const
+{
+    const volScalarField& k = modulus_.field();
+
+    tmp<surfaceScalarField> tkf
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "modulusf",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimPressure, Zero)
+        )
+    );
+    surfaceScalarField& kf = tkf.ref();
+
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    scalarField& kfi = kf.primitiveFieldRef();
+    forAll(kfi, facei)
+    {
+        kfi[facei] = min(k[own[facei]], k[nei[facei]]);
+    }
+
+    surfaceScalarField::Boundary& kfb = kf.boundaryFieldRef();
+    forAll(kfb, patchi)
+    {
+        const fvPatchScalarField& kp = k.boundaryField()[patchi];
+        if (kp.size() == 0)
+        {
+            continue;
+        }
+        const scalarField kIn(kp.patchInternalField());
+        const scalarField kOut
+        (
+            kp.coupled() ? kp.patchNeighbourField()() : scalarField(kp)
+        );
+        kfb[patchi] = min(kIn, kOut);
+    }
+
+    return tkf;
+}
+
+
 void Foam::elasticStrain::rotate(const volTensorField& gradU)
 {
     // The old-time strain, stored for this time step now if not yet: the
@@ -196,9 +247,10 @@ void Foam::elasticStrain::plasticFlow()
     forAll(Ei, celli)
     {
         const scalar magE = mag(Ei[celli]);
-        if (magE > yieldStrain_)
+        const scalar kYp = yieldStrain_[celli];
+        if (magE > kYp)
         {
-            Ei[celli] *= (yieldStrain_ + (magE - yieldStrain_)*decay)/magE;
+            Ei[celli] *= (kYp + (magE - kYp)*decay)/magE;
         }
     }
 }
@@ -210,34 +262,43 @@ Foam::elasticStrain::elasticStrain
 (
     const fvMesh& mesh,
     const word& alphaName,
-    const dictionary& dict
+    const dictionary& dict,
+    bool withTemperature
 )
 :
     mesh_(mesh),
     alphaName_(alphaName),
     active_(false),
-    modulus_(0),
-    yieldStrain_(0),
+    modulus_
+    (
+        mesh, "modulus", dimPressure, rheologyParameters::sign::positive
+    ),
+    yieldStrain_
+    (
+        mesh, "yieldStrain", dimless, rheologyParameters::sign::nonNegative
+    ),
     flowRate_(0),
     objective_(true),
     bothSidesDiffusion_(true),
     EPtr_(),
     sigmaPtr_()
 {
-    read(dict);
+    read(dict, withTemperature);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::elasticStrain::read(const dictionary& dict)
+void Foam::elasticStrain::read
+(
+    const dictionary& dict,
+    bool withTemperature
+)
 {
     using rheologyParameters::sign;
     active_ = dict.get<Switch>("active");
-    modulus_ =
-        rheologyParameters::read(dict, "modulus", sign::positive, active_);
-    yieldStrain_ =
-        rheologyParameters::read(dict, "yieldStrain", sign::nonNegative, active_);
+    modulus_.read(dict, active_, withTemperature);
+    yieldStrain_.read(dict, active_, withTemperature);
     flowRate_ =
         rheologyParameters::read(dict, "flowRate", sign::nonNegative, active_);
     objective_ = dict.getOrDefault<Switch>("objective", true);
@@ -263,6 +324,13 @@ const Foam::volSymmTensorField& Foam::elasticStrain::E() const
 }
 
 
+void Foam::elasticStrain::updateParameters(const volScalarField& T)
+{
+    modulus_.update(T);
+    yieldStrain_.update(T);
+}
+
+
 Foam::tmp<Foam::volSymmTensorField> Foam::elasticStrain::stress() const
 {
     return tmp<volSymmTensorField>
@@ -270,7 +338,7 @@ Foam::tmp<Foam::volSymmTensorField> Foam::elasticStrain::stress() const
         new volSymmTensorField
         (
             "sigmaE",
-            alpha()*dimensionedScalar("kEm", dimPressure, modulus_)*E()
+            alpha()*modulus_.field()*E()
         )
     );
 }
@@ -286,10 +354,10 @@ Foam::elasticStrain::divStress(volVectorField& U) const
     // across a face to air, so the free surface is traction-free and the
     // air feels no elastic force
     const surfaceScalarField af(faceAlpha());
-    const dimensionedScalar kEm("kEm", dimPressure, modulus_);
+    const surfaceScalarField kEm(faceModulus());
 
     // Eq 3.6: the force density div(sigma_e) [N/m^3] of the stored strain,
-    // sigma_e = k_em E on the faces
+    // sigma_e = k_em E on the faces (k_em the smaller of the two cells')
     eqn += fvc::surfaceIntegrate
     (
         mesh_.Sf() & (af*kEm*fvc::interpolate(E()))
@@ -416,7 +484,7 @@ Foam::scalar Foam::elasticStrain::deltaTFactor() const
         const scalar a = max(alpha1[celli], scalar(0));
         if (a > 0)
         {
-            const scalar ce = Foam::sqrt(a*modulus_/rho[celli]);
+            const scalar ce = Foam::sqrt(a*modulus_[celli]/rho[celli]);
             maxCo = max(maxCo, 0.5*ce*dt*sumMagSf[celli]/V[celli]);
         }
     }

@@ -44,6 +44,13 @@ Description
     The case needs the scheme div(phi,E) in fvSchemes and a solver for E in
     fvSolution.
 
+    Modulus and yield strain are per cell (fields "modulus", "yieldStrain",
+    written when they vary): numbers, or functions of the temperature (a
+    Function1 of T, e.g. solidification; see temperatureDependentParameter)
+    when the temperature model is active. On a face the stress and the
+    both-sides diffusion use the smaller modulus of the two cells (for a
+    uniform modulus this is the modulus itself).
+
     Time step: the elastic Courant number
         Co_e = 0.5 c_e dt sum_faces|S_f| / V,   c_e = sqrt(alpha k_em / rho)
     is kept below maxElasticCo (system/controlDict, default 0.5) when
@@ -54,8 +61,8 @@ Description
     elasticity
     {
         active      true;
-        modulus     2e5;    // k_em [Pa]    (> 0)
-        yieldStrain 0.05;   // k_yp [-]     (>= 0)
+        modulus     2e5;    // k_em [Pa]    (> 0), or a Function1 of T
+        yieldStrain 0.05;   // k_yp [-]     (>= 0), or a Function1 of T
         flowRate    20;     // k_yr [1/s]   (>= 0)
         objective   true;   // co-rotational (objective) update, default true
         bothSidesDiffusion true;  // stabilisation of the momentum coupling
@@ -73,6 +80,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "fvMatricesFwd.H"
+#include "temperatureDependentParameter.H"
 
 namespace Foam
 {
@@ -89,11 +97,11 @@ class elasticStrain
         //- Switched on
         bool active_;
 
-        //- k_em [Pa]
-        scalar modulus_;
+        //- k_em [Pa] per cell
+        temperatureDependentParameter modulus_;
 
-        //- k_yp [-]
-        scalar yieldStrain_;
+        //- k_yp [-] per cell
+        temperatureDependentParameter yieldStrain_;
 
         //- k_yr [1/s]
         scalar flowRate_;
@@ -121,6 +129,9 @@ class elasticStrain
         //- The smaller dense-phase fraction of the two cells of each face
         tmp<surfaceScalarField> faceAlpha() const;
 
+        //- The smaller modulus of the two cells of each face
+        tmp<surfaceScalarField> faceModulus() const;
+
         //- Turn E.oldTime() with the material over the step
         void rotate(const volTensorField& gradU);
 
@@ -138,20 +149,39 @@ public:
 
         //- Construct from the 'elasticity' dictionary. The parameters of an
         //  active model are required; those of an inactive one are checked
-        //  when given. Fields are made only when active.
+        //  when given. Fields are made only when active. withTemperature:
+        //  modulus and yield strain may be functions of T.
         elasticStrain
         (
             const fvMesh& mesh,
             const word& alphaName,
-            const dictionary& dict
+            const dictionary& dict,
+            bool withTemperature = false
         );
 
 
     // Member Functions
 
         bool active() const { return active_; }
-        scalar modulus() const { return modulus_; }
-        scalar yieldStrain() const { return yieldStrain_; }
+        //- k_em per cell [Pa]
+        const volScalarField& modulus() const { return modulus_.field(); }
+
+        //- k_yp per cell [-]
+        const volScalarField& yieldStrain() const
+        {
+            return yieldStrain_.field();
+        }
+
+        const temperatureDependentParameter& modulusParameter() const
+        {
+            return modulus_;
+        }
+
+        const temperatureDependentParameter& yieldStrainParameter() const
+        {
+            return yieldStrain_;
+        }
+
         scalar flowRate() const { return flowRate_; }
         bool objective() const { return objective_; }
         bool bothSidesDiffusion() const { return bothSidesDiffusion_; }
@@ -174,8 +204,11 @@ public:
         //  elastic Courant number limit maxElasticCo
         scalar deltaTFactor() const;
 
+        //- Evaluate the temperature-dependent parameters from T
+        void updateParameters(const volScalarField& T);
+
         //- Re-read the parameters (runTimeModifiable)
-        void read(const dictionary& dict);
+        void read(const dictionary& dict, bool withTemperature = false);
 };
 
 } // End namespace Foam

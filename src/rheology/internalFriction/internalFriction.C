@@ -58,7 +58,7 @@ Foam::tmp<Foam::volScalarField> Foam::internalFriction::viscosity
         const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
         const scalar etaMax = 0.5*rho[celli]*sqr(dx[celli])/deltaT;
         const scalar sigmaV = measure.value(D[celli]);
-        const scalar tauY = criterion_.yieldStress(p[celli]);
+        const scalar tauY = criterion_.yieldStress(celli, p[celli]);
         eta[celli] =
             a*(2*sigmaV*etaMax > tauY ? tauY/(2*sigmaV) : etaMax);
     }
@@ -124,7 +124,8 @@ Foam::tmp<Foam::fvVectorMatrix> Foam::internalFriction::divStress
         if (plastic && sigmaV > VSMALL)
         {
             const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
-            sigma[celli] = a*criterion_.yieldStress(p[celli])*D[celli]/sigmaV;
+            sigma[celli] =
+                a*criterion_.yieldStress(celli, p[celli])*D[celli]/sigmaV;
         }
     }
     sigma.correctBoundaryConditions();

@@ -1,21 +1,34 @@
 #include "mohrCoulomb.H"
 #include "rheologyParameters.H"
 
-Foam::mohrCoulomb::mohrCoulomb(const dictionary& dict, bool required)
+Foam::mohrCoulomb::mohrCoulomb
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    bool required,
+    bool withTemperature
+)
 :
-    cohesion_(0),
+    cohesion_
+    (
+        mesh, "cohesion", dimPressure, rheologyParameters::sign::nonNegative
+    ),
     frictionCoefficient_(0),
     measure_()
 {
-    read(dict, required);
+    read(dict, required, withTemperature);
 }
 
 
-void Foam::mohrCoulomb::read(const dictionary& dict, bool required)
+void Foam::mohrCoulomb::read
+(
+    const dictionary& dict,
+    bool required,
+    bool withTemperature
+)
 {
     using rheologyParameters::sign;
-    cohesion_ =
-        rheologyParameters::read(dict, "cohesion", sign::nonNegative, required);
+    cohesion_.read(dict, required, withTemperature);
     frictionCoefficient_ = rheologyParameters::read
     (
         dict, "frictionCoefficient", sign::nonNegative, required

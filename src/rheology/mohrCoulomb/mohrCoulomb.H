@@ -16,6 +16,11 @@ Description
     (cohesion, frictionCoefficient, equivalentStress); the internal friction
     uses the same criterion, so that its stress equals the yield stress.
 
+    The cohesion is per cell (field "cohesion", written when it varies): a
+    number, or a function of the temperature (a Function1 of T, e.g.
+    solidification, see temperatureDependentParameter) when the temperature
+    model is active.
+
 SourceFiles
     mohrCoulomb.C
 
@@ -25,6 +30,7 @@ SourceFiles
 #define mohrCoulomb_H
 
 #include "equivalentStress.H"
+#include "temperatureDependentParameter.H"
 #include "volFields.H"
 
 namespace Foam
@@ -34,28 +40,54 @@ class mohrCoulomb
 {
     // Private data
 
-        scalar cohesion_;
+        //- c [Pa] per cell
+        temperatureDependentParameter cohesion_;
         scalar frictionCoefficient_;
         autoPtr<equivalentStress> measure_;
 
 public:
 
     //- Construct from the 'rigidity' dictionary; the parameters are
-    //  required when 'required', checked when given otherwise
-    mohrCoulomb(const dictionary& dict, bool required);
+    //  required when 'required', checked when given otherwise;
+    //  withTemperature: the cohesion may be a function of T
+    mohrCoulomb
+    (
+        const fvMesh& mesh,
+        const dictionary& dict,
+        bool required,
+        bool withTemperature = false
+    );
 
-    void read(const dictionary& dict, bool required);
+    void read
+    (
+        const dictionary& dict,
+        bool required,
+        bool withTemperature = false
+    );
 
-    scalar cohesion() const { return cohesion_; }
+    //- The cohesion per cell [Pa]
+    const volScalarField& cohesion() const { return cohesion_.field(); }
+
+    //- For a modifier after updateParameters (e.g. a crack mask)
+    volScalarField& cohesion() { return cohesion_.field(); }
+
+    const temperatureDependentParameter& cohesionParameter() const
+    {
+        return cohesion_;
+    }
+
     scalar frictionCoefficient() const { return frictionCoefficient_; }
 
     //- The equivalent-stress measure
     const equivalentStress& measure() const { return *measure_; }
 
-    //- tau_y = c + mu max(p, 0)
-    scalar yieldStress(scalar p) const
+    //- Evaluate the temperature-dependent parameters from T
+    void updateParameters(const volScalarField& T) { cohesion_.update(T); }
+
+    //- tau_y = c + mu max(p, 0) in cell celli
+    scalar yieldStress(const label celli, scalar p) const
     {
-        return cohesion_ + frictionCoefficient_*max(p, scalar(0));
+        return cohesion_[celli] + frictionCoefficient_*max(p, scalar(0));
     }
 };
 

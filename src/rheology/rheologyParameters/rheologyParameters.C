@@ -16,15 +16,47 @@ Foam::scalar Foam::rheologyParameters::read
     }
 
     const scalar value = dict.get<scalar>(keyword);
-    const bool positive = (condition == sign::positive);
+    check(dict, keyword, value, condition);
+    return value;
+}
 
-    if (positive ? !(value > 0) : !(value >= 0))
+
+void Foam::rheologyParameters::check
+(
+    const dictionary& dict,
+    const word& keyword,
+    scalar value,
+    sign condition,
+    const string& where
+)
+{
+    bool valid = false;
+    const char* requirement = "";
+    switch (condition)
+    {
+        case sign::nonNegative:
+            valid = (value >= 0);
+            requirement = "non-negative";
+            break;
+        case sign::positive:
+            valid = (value > 0);
+            requirement = "positive";
+            break;
+        case sign::unitInterval:
+            valid = (value >= 0 && value <= 1);
+            requirement = "within [0, 1]";
+            break;
+    }
+
+    if (!valid)
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << keyword << "' in " << dict.name()
-            << " must be " << (positive ? "positive" : "non-negative")
-            << ", not " << value
-            << exit(FatalIOError);
+            << " must be " << requirement << ", not " << value;
+        if (!where.empty())
+        {
+            FatalIOError<< " (" << where.c_str() << ")";
+        }
+        FatalIOError<< exit(FatalIOError);
     }
-    return value;
 }

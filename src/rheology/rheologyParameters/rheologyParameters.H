@@ -21,7 +21,20 @@ namespace Foam
 namespace rheologyParameters
 {
 
-enum class sign { nonNegative, positive };
+//- The condition on a value: >= 0, > 0, or within [0, 1]
+enum class sign { nonNegative, positive, unitInterval };
+
+//- A FatalIOError naming dict (file) and keyword unless value satisfies
+//  the condition; 'where' is added to the message when not empty (e.g. the
+//  temperature at which a function of temperature gave the value)
+void check
+(
+    const dictionary& dict,
+    const word& keyword,
+    scalar value,
+    sign condition,
+    const string& where = string::null
+);
 
 //- The value of keyword, which must satisfy the sign condition.
 //  Required: a missing keyword is a FatalIOError. Not required: a missing

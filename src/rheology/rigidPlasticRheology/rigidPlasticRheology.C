@@ -61,6 +61,33 @@ Foam::rigidPlasticRheology::modelDict(const word& name) const
 }
 
 
+Foam::scalar Foam::rigidPlasticRheology::densePhaseDensity() const
+{
+    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        return 0;
+    }
+    const dictionary& transport =
+        mesh_.lookupObject<IOdictionary>("transportProperties");
+    const dictionary* phaseDict = transport.findDict(phaseName_);
+    if (!phaseDict || !phaseDict->found("rho"))
+    {
+        return 0;
+    }
+    return dimensionedScalar("rho", dimDensity, *phaseDict).value();
+}
+
+
+void Foam::rigidPlasticRheology::updateParameters()
+{
+    if (thermal_->active())
+    {
+        elasticity_->updateParameters(thermal_->T());
+        criterion_->updateParameters(thermal_->T());
+    }
+}
+
+
 void Foam::rigidPlasticRheology::readControls()
 {
     phaseName_ = get<word>("phase");
@@ -73,15 +100,36 @@ void Foam::rigidPlasticRheology::readControls()
             << exit(FatalIOError);
     }
 
+    // The temperature first: the other parameters may be functions of it
+    const dictionary* temperatureDict = findDict("temperature");
+    if (thermal_)
+    {
+        thermal_->read(temperatureDict);
+    }
+    else
+    {
+        thermal_.reset
+        (
+            new thermalModel
+            (
+                mesh_, alphaName(), densePhaseDensity(), temperatureDict
+            )
+        );
+    }
+    const bool withTemperature = thermal_->active();
+
     if (elasticity_)
     {
-        elasticity_->read(modelDict("elasticity"));
+        elasticity_->read(modelDict("elasticity"), withTemperature);
     }
     else
     {
         elasticity_.reset
         (
-            new elasticStrain(mesh_, alphaName(), modelDict("elasticity"))
+            new elasticStrain
+            (
+                mesh_, alphaName(), modelDict("elasticity"), withTemperature
+            )
         );
     }
 
@@ -92,13 +140,16 @@ void Foam::rigidPlasticRheology::readControls()
 
     if (criterion_)
     {
-        criterion_->read(rigidityDict, needCriterion);
+        criterion_->read(rigidityDict, needCriterion, withTemperature);
         rigidity_->read(rigidityDict);
         friction_->read(frictionDict);
     }
     else
     {
-        criterion_.reset(new mohrCoulomb(rigidityDict, needCriterion));
+        criterion_.reset
+        (
+            new mohrCoulomb(mesh_, rigidityDict, needCriterion, withTemperature)
+        );
         rigidity_.reset
         (
             new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
@@ -122,6 +173,8 @@ void Foam::rigidPlasticRheology::readControls()
             << exit(FatalIOError);
     }
 
+    updateParameters();
+
     stress_.writeOpt() = active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
 }
 
@@ -142,6 +195,7 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     criterion_(),
     rigidity_(),
     friction_(),
+    thermal_(),
     stress_
     (
         IOobject
@@ -189,6 +243,20 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
     }
 
     return tEqn;
+}
+
+
+void Foam::rigidPlasticRheology::solveTemperature
+(
+    const surfaceScalarField& alphaPhi
+)
+{
+    if (thermal_->active())
+    {
+        // Energy equation of the dense phase, then the parameters from T
+        thermal_->correct(alphaPhi);
+        updateParameters();
+    }
 }
 
 
@@ -250,7 +318,7 @@ Foam::rigidPlasticRheology::shearStress() const
     {
         // k_em E: weighted by alpha below
         return
-            dimensionedScalar("kEm", dimPressure, elasticity_->modulus())
+            elasticity_->modulus()
            *mesh_.lookupObject<volSymmTensorField>("E");
     }
     if (friction_->active())

@@ -33,11 +33,32 @@ Description
         active      false;
         implicit    true;   // effective viscosity (true) or explicit stress
     }
+
+    temperature             // optional: energy equation of the dense phase
+    {
+        active      false;
+        conductivity 2;     // k [W/m/K]          (>= 0)
+        specificHeat 1000;  // c_p [J/kg/K]       (> 0)
+        heatTransferCoefficient 50; // h [W/m^2/K] (>= 0)
+        emissivity  0.9;    // epsilon [-]        (0..1, default 0)
+        ambientTemperature 300;     // T_amb [K]  (> 0)
+    }
     \endverbatim
 
-    Every sub-dictionary needs its 'active' switch; the parameters of an
-    active model are required, those of an inactive one are checked if given.
-    With every model inactive the solver is interFoam.
+    Every sub-dictionary but 'temperature' needs its 'active' switch; the
+    parameters of an active model are required, those of an inactive one are
+    checked if given. With every model inactive the solver is interFoam.
+
+    With the temperature active (thermalModel: field T, read from the start
+    time), modulus and yieldStrain of 'elasticity' and cohesion of
+    'rigidity' may be run-time selectable functions of T (Function1 of T:
+    table, polynomial, ..., or Crevasse's solidification), e.g.
+    \verbatim
+        cohesion { type solidification; liquidValue 10; solidValue 1e5;
+                   liquidTemperature 1400; solidTemperature 1000; }
+    \endverbatim
+    They are per-cell fields (modulus, yieldStrain, cohesion), evaluated
+    from T after each temperature step; a plain number keeps them uniform.
 
     Rigidity and friction share the Mohr-Coulomb criterion of 'rigidity'
     (cohesion, frictionCoefficient, equivalentStress), which are required
@@ -46,12 +67,15 @@ Description
 
     Fields written when a model is active: stress (-p I + tau, tau the
     elastic, friction or strain-rate-estimate shear stress of the dense
-    phase), rigid, rigidBody (rigidity), E and sigmaE (elasticity).
+    phase), rigid, rigidBody (rigidity), E and sigmaE (elasticity), T and
+    the parameters that vary with it (temperature).
 
     The solver calls, per time step:
     - divStress(U): the rheology's stresses in the momentum equation;
-    - correct(): after the PIMPLE loop, update the elastic strain and
-      project the rigid regions.
+    - solveTemperature(alphaPhi): after the PIMPLE loop, the energy
+      equation and the parameters from the new T (TEqn.H);
+    - correct(): then update the elastic strain and project the rigid
+      regions.
 
 SourceFiles
     rigidPlasticRheology.C
@@ -69,6 +93,7 @@ SourceFiles
 #include "mohrCoulomb.H"
 #include "rigidRegions.H"
 #include "internalFriction.H"
+#include "thermalModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -105,6 +130,9 @@ class rigidPlasticRheology
         //- Internal friction of the plastic cells
         autoPtr<internalFriction> friction_;
 
+        //- Temperature of the dense phase
+        autoPtr<thermalModel> thermal_;
+
         //- The stress of the dense phase, -p I + tau ("stress"), written
         volSymmTensorField stress_;
 
@@ -115,6 +143,13 @@ class rigidPlasticRheology
         const dictionary& modelDict(const word& name) const;
 
         void readControls();
+
+        //- The density of the dense phase from constant/transportProperties
+        //  (zero if it cannot be found)
+        scalar densePhaseDensity() const;
+
+        //- Evaluate the temperature-dependent parameters from T
+        void updateParameters();
 
         //- The shear stress of the dense phase: elastic, friction or the
         //  strain-rate estimate, by what is active
@@ -144,13 +179,25 @@ public:
         const mohrCoulomb& criterion() const { return *criterion_; }
         const rigidRegions& rigidity() const { return *rigidity_; }
         const internalFriction& friction() const { return *friction_; }
+        const thermalModel& thermal() const { return *thermal_; }
+
+        //- The cohesion per cell [Pa] (uniform unless a function of T)
+        const volScalarField& cohesion() const
+        {
+            return criterion_->cohesion();
+        }
+
+        //- The cohesion for a modifier applied after solveTemperature()
+        //  (e.g. a crack mask); solveTemperature() re-evaluates it from T
+        //  when it is a function of T
+        volScalarField& cohesion() { return criterion_->cohesion(); }
 
         //- Any model on: otherwise the solver is plain interFoam
         bool active() const
         {
             return
                 elasticity_->active() || rigidity_->active()
-             || friction_->active();
+             || friction_->active() || thermal_->active();
         }
 
 
@@ -160,6 +207,12 @@ public:
             //  ddt(rho, U) form: add to the left-hand side as
             //  UEqn -= divStress(U). Only call when active().
             tmp<fvVectorMatrix> divStress(volVectorField& U) const;
+
+            //- After the PIMPLE loop, before correct(): one step of the
+            //  energy equation with the dense phase's flux of the step
+            //  (the solver's MULES flux), then the parameters from the new
+            //  T. Does nothing when the temperature is off.
+            void solveTemperature(const surfaceScalarField& alphaPhi);
 
             //- After the PIMPLE loop: elastic strain update, rigid regions
             void correct();

@@ -195,7 +195,8 @@ void Foam::rigidRegions::markRigidCells
     {
         holds[celli] =
             alpha[celli] > 0.5
-         && measure.value(tau[celli]) < criterion_.yieldStress(p[celli]);
+         && measure.value(tau[celli])
+          < criterion_.yieldStress(celli, p[celli]);
         rigid[celli] = holds[celli] ? 1 : 0;
     }
 

@@ -1,0 +1,312 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
+-------------------------------------------------------------------------------
+    The equations are derived in docs/lava.md.
+\*---------------------------------------------------------------------------*/
+
+#include "thermalModel.H"
+#include "rheologyParameters.H"
+#include "Switch.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "IOmanip.H"
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+const Foam::scalar Foam::thermalModel::sigmaSB = 5.670374419e-8;
+
+const Foam::scalar Foam::thermalModel::capacityMin = 1e-8;
+
+namespace
+{
+    //- Below this dense-phase fraction a cell holds no dense phase
+    const Foam::scalar alphaEmpty = 1e-3;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::thermalModel::makeField(const dictionary& dict)
+{
+    if (TPtr_)
+    {
+        return;
+    }
+
+    IOobject TIO
+    (
+        "T",
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+
+    if (!TIO.typeHeaderOk<volScalarField>(true))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'active' in " << dict.name() << " switches the"
+            << " temperature on, but there is no field T in "
+            << mesh_.time().timeName() << nl
+            << "    give the initial temperature [K] in "
+            << TIO.objectPath()
+            << exit(FatalIOError);
+    }
+
+    Info<< "Reading temperature T" << endl;
+    TPtr_.reset(new volScalarField(TIO, mesh_));
+
+    if (TPtr_->dimensions() != dimTemperature)
+    {
+        FatalIOErrorInFunction(dict)
+            << "The field T in " << mesh_.time().timeName()
+            << " has dimensions " << TPtr_->dimensions()
+            << ", not of a temperature [0 0 0 1 0 0 0]"
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::thermalModel::thermalModel
+(
+    const fvMesh& mesh,
+    const word& alphaName,
+    scalar density,
+    const dictionary* dictPtr
+)
+:
+    mesh_(mesh),
+    alphaName_(alphaName),
+    active_(false),
+    conductivity_(0),
+    specificHeat_(1),
+    density_(density),
+    heatTransferCoefficient_(0),
+    emissivity_(0),
+    ambientTemperature_(0),
+    TPtr_()
+{
+    read(dictPtr);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::thermalModel::read(const dictionary* dictPtr)
+{
+    if (!dictPtr)
+    {
+        active_ = false;
+        return;
+    }
+
+    using rheologyParameters::sign;
+    const dictionary& dict = *dictPtr;
+    active_ = dict.get<Switch>("active");
+
+    conductivity_ = rheologyParameters::read
+    (
+        dict, "conductivity", sign::nonNegative, active_
+    );
+    specificHeat_ = rheologyParameters::read
+    (
+        dict, "specificHeat", sign::positive, active_, 1
+    );
+    heatTransferCoefficient_ = rheologyParameters::read
+    (
+        dict, "heatTransferCoefficient", sign::nonNegative, active_
+    );
+    emissivity_ = rheologyParameters::read
+    (
+        dict, "emissivity", sign::unitInterval, false, 0
+    );
+    ambientTemperature_ = rheologyParameters::read
+    (
+        dict, "ambientTemperature", sign::positive, active_, 1
+    );
+
+    if (active_)
+    {
+        if (!(density_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "The temperature in " << dict.name() << " needs the"
+                << " positive density 'rho' of the dense phase in"
+                << " constant/transportProperties, not " << density_
+                << exit(FatalIOError);
+        }
+        makeField(dict);
+    }
+}
+
+
+const Foam::volScalarField& Foam::thermalModel::T() const
+{
+    if (!TPtr_)
+    {
+        FatalErrorInFunction
+            << "The temperature is only there when it is active"
+            << abort(FatalError);
+    }
+    return *TPtr_;
+}
+
+
+void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    volScalarField& T = *TPtr_;
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(alphaName_);
+    const scalarField& alphaOld = alpha.oldTime().primitiveField();
+    const scalar rhoCp = density_*specificHeat_;
+    const scalar Tamb = ambientTemperature_;
+
+    // Capacity of the time derivative: the old dense-phase fraction (see
+    // the header), kept above capacityMin so that an empty cell keeps T
+    volScalarField::Internal capacity
+    (
+        IOobject
+        (
+            "thermalCapacity",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero)
+    );
+    forAll(capacity, celli)
+    {
+        capacity[celli] =
+            min(max(alphaOld[celli], capacityMin), scalar(1));
+    }
+
+    // Conduction through the dense phase only: alpha_f kappa on the faces
+    surfaceScalarField kappaf
+    (
+        IOobject
+        (
+            "kappaT",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dimViscosity, Zero)
+    );
+    {
+        const scalar kappa = diffusivity();
+        const labelUList& own = mesh_.owner();
+        const labelUList& nei = mesh_.neighbour();
+        scalarField& kf = kappaf.primitiveFieldRef();
+        forAll(kf, facei)
+        {
+            kf[facei] = kappa*min
+            (
+                max(min(alpha[own[facei]], alpha[nei[facei]]), scalar(0)),
+                scalar(1)
+            );
+        }
+        surfaceScalarField::Boundary& kb = kappaf.boundaryFieldRef();
+        forAll(kb, patchi)
+        {
+            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+            if (ap.size() == 0)
+            {
+                continue;
+            }
+            const scalarField aIn(ap.patchInternalField());
+            const scalarField aOut
+            (
+                ap.coupled() ? ap.patchNeighbourField()() : scalarField(ap)
+            );
+            kb[patchi] =
+                kappa*min(max(min(aIn, aOut), scalar(0)), scalar(1));
+        }
+    }
+
+    // Surface cooling rate r = a_s (h + h_r)/(rho c_p) [1/s], with the
+    // surface area density of the dense phase a_s = 2 alpha |grad alpha|
+    // and h_r linearised about the old temperature
+    volScalarField::Internal coolingRate
+    (
+        IOobject
+        (
+            "coolingRate",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(inv(dimTime), Zero)
+    );
+    {
+        const volVectorField gradAlpha(fvc::grad(alpha));
+        const scalarField& T0 = T.oldTime().primitiveField();
+        forAll(coolingRate, celli)
+        {
+            const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
+            const scalar areaDensity = 2*a*mag(gradAlpha[celli]);
+            const scalar Tc = max(T0[celli], scalar(0));
+            const scalar hr =
+                emissivity_*sigmaSB*(sqr(Tc) + sqr(Tamb))*(Tc + Tamb);
+            coolingRate[celli] =
+                areaDensity*(heatTransferCoefficient_ + hr)/rhoCp;
+        }
+    }
+
+    const dimensionedScalar TambD("Tamb", dimTemperature, Tamb);
+
+    fvScalarMatrix TEqn
+    (
+        capacity*fvm::ddt(T)
+      + fvm::div(alphaPhi, T, "div(phi,T)")
+      - fvm::Sp(fvc::div(alphaPhi), T)
+      - fvm::laplacian(kappaf, T)
+     ==
+      - fvm::Sp(coolingRate, T)
+      + coolingRate*TambD
+    );
+    TEqn.relax();
+    TEqn.solve();
+
+    // No dense phase, no temperature of its own: the ambient one
+    {
+        scalarField& Ti = T.primitiveFieldRef();
+        forAll(Ti, celli)
+        {
+            if (alpha[celli] < alphaEmpty)
+            {
+                Ti[celli] = Tamb;
+            }
+        }
+    }
+    T.correctBoundaryConditions();
+
+    // The energy of the dense phase, rho c_p sum(alpha T V) [J]
+    const scalarField& V = mesh_.V();
+    const scalarField a(min(max(alpha.primitiveField(), scalar(0)), scalar(1)));
+    const scalar dense = gSum(a*V);
+    Info<< "Temperature: min " << gMin(T.primitiveField())
+        << " max " << gMax(T.primitiveField())
+        << " mean (dense) " << setprecision(15)
+        << gSum(a*T.primitiveField()*V)/max(dense, VSMALL)
+        << setprecision(IOstream::defaultPrecision()) << endl;
+}
+
+
+// ************************************************************************* //
