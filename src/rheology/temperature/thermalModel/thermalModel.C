@@ -18,11 +18,6 @@ const Foam::scalar Foam::thermalModel::sigmaSB = 5.670374419e-8;
 
 const Foam::scalar Foam::thermalModel::capacityMin = 1e-8;
 
-namespace
-{
-    //- Below this dense-phase fraction a cell holds no dense phase
-    const Foam::scalar alphaEmpty = 1e-3;
-}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -284,17 +279,9 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
     TEqn.relax();
     TEqn.solve();
 
-    // No dense phase, no temperature of its own: the ambient one
-    {
-        scalarField& Ti = T.primitiveFieldRef();
-        forAll(Ti, celli)
-        {
-            if (alpha[celli] < alphaEmpty)
-            {
-                Ti[celli] = Tamb;
-            }
-        }
-    }
+    // Cells without dense phase keep their value (the air has no energy
+    // equation of its own): resetting them to T_amb would cool the lava
+    // that flows into them next
     T.correctBoundaryConditions();
 
     // The energy of the dense phase, rho c_p sum(alpha T V) [J]

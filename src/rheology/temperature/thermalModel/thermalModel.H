@@ -37,9 +37,11 @@ Description
     r = a_s (h + h_r(T^o))/(rho c_p). Every coefficient is non-negative,
     so with a bounded convection scheme (Gauss upwind) T stays between
     T_amb and the largest initial or boundary temperature. The capacity
-    alpha^o is kept above 1e-8 so that an empty cell keeps its value; T is
-    set to T_amb where alpha < 1e-3 (no dense phase; the air carries no
-    temperature of its own, its effect is h).
+    alpha^o is kept above 1e-8: an empty cell keeps its value, and lava
+    flowing into it brings its own temperature (a cell gets the dense
+    phase's temperature, not a mixture with the air's). The air has no
+    energy equation: its T is a placeholder (initial T_amb, or the last
+    temperature of the lava that left the cell), its effect is h.
 
     The case needs div(phi,T) (the scheme of the alphaPhi flux; use
     Gauss upwind for boundedness) in fvSchemes and a solver for T in
