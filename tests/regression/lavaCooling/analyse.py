@@ -19,8 +19,13 @@ Every mode also prints the bounds of T over the run (from the log) or the
 field. Prints RESULT lines the test reads.
 """
 import math
+import os
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)),
+                                "..", "..", "..", "bin"))
+from foamFields import FieldError, read_internal_field  # noqa: E402
 
 
 def log_series(path):
@@ -81,17 +86,6 @@ def radiation_temperature(t, T0, a, B):
     return 0.5*(lo + hi)
 
 
-def read_internal_field(path):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
-                  text)
-    if not m:
-        sys.exit("no nonuniform internalField in " + path)
-    n = int(m.group(1))
-    values = text[m.end():].split(")")[0].split()
-    return [float(v) for v in values[:n]]
-
-
 def main():
     mode = sys.argv[1]
     if mode == "lumped":
@@ -108,7 +102,10 @@ def main():
         field = sys.argv[2]
         nx = int(sys.argv[3])
         H, dy, T0, Tamb, D, hk, t = map(float, sys.argv[4:11])
-        values = read_internal_field(field)
+        try:
+            values = list(read_internal_field(field))
+        except FieldError as err:
+            sys.exit("%s: %s" % (field, err))
         ny = len(values)//nx
         sqrtDt = math.sqrt(D*t)
         worst = 0.0

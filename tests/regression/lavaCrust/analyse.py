@@ -12,9 +12,16 @@ coefficient (HK = h/k) (Carslaw & Jaeger 2.7, as in lavaCooling).
 prints "RESULT front Tmin Tmax": the largest x of a cell with alpha > 0.5
 and the temperature range of the cells with alpha > 0.01.
 
+    analyse.py compare TIME_DIR_A TIME_DIR_B
+
+prints "RESULT d": the largest difference of T, modulus and cohesion
+between two runs in the cells with lava (alpha > 0.01 in A), relative to
+the largest magnitude of the field in A (cells without lava keep a
+placeholder temperature, see thermalModel.H, and are left out).
+
     analyse.py TIME_DIR NX NY DX T_CRUST T_SOLID
 
-reads alpha.solid, T, modulus, yieldStrain, cohesion and U of the time
+reads alpha.solid, T, modulus and cohesion of the time
 directory of a blockMesh box of NX x NY square cells of size DX (cells
 numbered along x first) and prints:
 - the front: the largest x of a cell with alpha > 0.5;
@@ -28,26 +35,25 @@ numbered along x first) and prints:
   crustCohesionMin floorCohesionMax Tmin Tmax (over dense cells alpha > 0.5)
 """
 import math
-import re
+import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)),
+                                "..", "..", "..", "bin"))
+from foamFields import FieldError, read_internal_field  # noqa: E402
 
-def read_field(path, vector=False):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
-                  text)
-    if not m:
-        m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-        if not m:
-            sys.exit("no internalField in " + path)
-        return None, m.group(1)
-    n = int(m.group(2))
-    body = text[m.end():]
-    if vector:
-        values = re.findall(r"\(([^()]+)\)", body)[:n]
-        return [tuple(map(float, v.split())) for v in values], None
-    return [float(v) for v in body.split(")")[0].split()[:n]], None
+
+def read_field(path):
+    """(values, None) of a nonuniform scalar field, (None, value) of a
+    uniform one"""
+    try:
+        values = read_internal_field(path)
+    except FieldError as err:
+        sys.exit("%s: %s" % (path, err))
+    if isinstance(values, tuple) and values and values[0] == "uniform":
+        return None, values[1]
+    return list(values), None
 
 
 def isotherm_depth(kappa, hk, t, theta):
@@ -72,6 +78,21 @@ def main():
     if sys.argv[1] == "depth":
         kappa, hk, t, theta = map(float, sys.argv[2:6])
         print("%.8g" % isotherm_depth(kappa, hk, t, theta))
+        return
+    if sys.argv[1] == "compare":
+        dirA, dirB = sys.argv[2], sys.argv[3]
+        alpha, _ = read_field(dirA + "/alpha.solid")
+        lava = [c for c in range(len(alpha)) if alpha[c] > 0.01]
+        worst = 0.0
+        for name in ("T", "modulus", "cohesion"):
+            a, _ = read_field(dirA + "/" + name)
+            b, _ = read_field(dirB + "/" + name)
+            scale = max(abs(v) for v in a)
+            d = max(abs(a[c] - b[c]) for c in lava)/scale
+            worst = max(worst, d)
+            print("%s: %d lava cells, max relative difference %.3e"
+                  % (name, len(lava), d))
+        print("RESULT %.6g" % worst)
         return
     if sys.argv[1] == "front":
         tdir, nx, dx = sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
