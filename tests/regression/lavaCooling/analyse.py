@@ -15,6 +15,11 @@ of lavaCooling). Modes:
       (T - T0)/(Ta - T0) = erfc(s) - exp(HK x + HK^2 D t) erfc(s + HK sqrt(D t)),
       s = x/(2 sqrt(D t)), x the depth below the surface, HK = h/k
 
+  rigid TIME_DIR T_COLD T_HOT
+      the lava cells (alpha > 0.5) below T_COLD and above T_HOT, and how
+      many of each are rigid (field rigid): RESULT nCold nColdRigid nHot
+      nHotRigid
+
 Every mode also prints the bounds of T over the run (from the log) or the
 field. Prints RESULT lines the test reads.
 """
@@ -128,6 +133,31 @@ def main():
         print("largest error %.3f %% of T0 - Tamb; field bounds %.12g %.12g"
               % (100*worst, lo, hi))
         print("RESULT %.6g %.12g %.12g" % (worst, lo, hi))
+    elif mode == "rigid":
+        tdir, Tcold, Thot = sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+        try:
+            alpha = list(read_internal_field(tdir + "/alpha.solid"))
+            T = list(read_internal_field(tdir + "/T"))
+            rigid = read_internal_field(tdir + "/rigid")
+            cohesion = list(read_internal_field(tdir + "/cohesion"))
+        except FieldError as err:
+            sys.exit(str(err))
+        if isinstance(rigid, tuple):
+            rigid = [rigid[1]]*len(alpha)
+        lava = [c for c in range(len(alpha)) if alpha[c] > 0.5]
+        cold = [c for c in lava if T[c] < Tcold]
+        hot = [c for c in lava if T[c] > Thot]
+        coldRigid = sum(1 for c in cold if rigid[c] > 0.5)
+        hotRigid = sum(1 for c in hot if rigid[c] > 0.5)
+        print("lava below %g K: %d cells, %d rigid (cohesion %.4g..%.4g Pa)"
+              % (Tcold, len(cold), coldRigid,
+                 min(cohesion[c] for c in cold) if cold else 0,
+                 max(cohesion[c] for c in cold) if cold else 0))
+        print("lava above %g K: %d cells, %d rigid (cohesion %.4g..%.4g Pa)"
+              % (Thot, len(hot), hotRigid,
+                 min(cohesion[c] for c in hot) if hot else 0,
+                 max(cohesion[c] for c in hot) if hot else 0))
+        print("RESULT %d %d %d %d" % (len(cold), coldRigid, len(hot), hotRigid))
     else:
         sys.exit("unknown mode " + mode)
 
