@@ -7,6 +7,8 @@
 #include "freeSurfaceAssembly.H"
 #include "clockTime.H"
 #include "interpolationCellPoint.H"
+#include "fvcGrad.H"
+#include "IOField.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -75,6 +77,7 @@ Foam::functionObjects::surfaceCracks::surfaceCracks
     {
         restartFrom(runTime.value(), true);
     }
+    publishCracks();
 }
 
 
@@ -246,6 +249,94 @@ void Foam::functionObjects::surfaceCracks::advectCrackPoints()
 }
 
 
+void Foam::functionObjects::surfaceCracks::publishCracks()
+{
+    if
+    (
+        !mesh_.foundObject<volScalarField>(settings_->alphaName)
+     || !advectEveryStep_
+    )
+    {
+        return;     // not inside a solver
+    }
+
+    List<point> points;
+    labelList edgeEnds;
+    if (Pstream::master() && tracker_->hasState())
+    {
+        for (const crevasse::Vec3& p : tracker_->crackPoints())
+        {
+            points.append(point(p.x(), p.y(), p.z()));
+        }
+        for (const auto& e : tracker_->crackEdges())
+        {
+            edgeEnds.append(e[0]);
+            edgeEnds.append(e[1]);
+        }
+    }
+    Pstream::scatter(points);
+    Pstream::scatter(edgeEnds);
+
+    // The direction into the dense phase at every crack point
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>(settings_->alphaName);
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    if (!search_.valid())
+    {
+        search_.reset(new meshSearch(mesh_));
+    }
+    List<vector> inward(points.size(), Zero);
+    forAll(points, i)
+    {
+        const label celli = search_->findCell(points[i], -1, true);
+        if (celli >= 0)
+        {
+            inward[i] = gradAlpha[celli];
+        }
+    }
+    Pstream::listCombineGather(inward, plusEqOp<vector>());
+    Pstream::listCombineScatter(inward);
+
+    const label nEdges = edgeEnds.size()/2;
+    vectorField start(nEdges), end(nEdges), normal(nEdges);
+    for (label e = 0; e < nEdges; ++e)
+    {
+        const label a = edgeEnds[2*e], b = edgeEnds[2*e + 1];
+        start[e] = points[a];
+        end[e] = points[b];
+        const vector n(inward[a] + inward[b]);
+        normal[e] = n/max(mag(n), VSMALL);
+    }
+
+    const word names[3] =
+        {"crackSegmentStart", "crackSegmentEnd", "crackSegmentInward"};
+    const vectorField* values[3] = {&start, &end, &normal};
+    for (label k = 0; k < 3; ++k)
+    {
+        if (mesh_.foundObject<vectorIOField>(names[k]))
+        {
+            mesh_.lookupObjectRef<vectorIOField>(names[k]) = *values[k];
+        }
+        else
+        {
+            vectorIOField* field = new vectorIOField
+            (
+                IOobject
+                (
+                    names[k],
+                    time_.timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE
+                ),
+                *values[k]
+            );
+            field->store();
+        }
+    }
+}
+
+
 bool Foam::functionObjects::surfaceCracks::execute()
 {
     if
@@ -256,6 +347,7 @@ bool Foam::functionObjects::surfaceCracks::execute()
     )
     {
         advectCrackPoints();
+        publishCracks();
     }
     return true;
 }
@@ -299,10 +391,23 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
     // The frame makes new crack points
     crackPointCells_.clear();
 
-    if (!Pstream::master())
+    if (Pstream::master())
     {
-        return;
+        trackFrame(surface, extractTime, clock);
     }
+    // The new cracks for the rheology, on every processor
+    publishCracks();
+}
+
+
+void Foam::functionObjects::surfaceCracks::trackFrame
+(
+    const crevasse::TriangleMesh& surface,
+    const scalar extractTime,
+    clockTime& clock
+)
+{
+    const scalar time = time_.value();
 
     crevasse::tracking::Frame frame;
     try

@@ -36,6 +36,11 @@ Description
     advectEveryStep false, they move with the surface velocities of the two
     frames (Heun's method over the interval).
 
+    Feedback: inside a solver the crack edges are put into the mesh
+    registry after every step and frame (publishCracks), where the rheology
+    finds them when 'cracks { active true; }' is set in
+    constant/rheologyProperties (crackFeedback.H).
+
     Restart: on construction the state of the latest time in
     postProcessing/<name> that is not after the start time is read back, so a
     restarted run continues with the same cracks.
@@ -78,6 +83,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "freeSurfaceSettings.H"
 #include "meshSearch.H"
+#include "clockTime.H"
 #include "autoPtr.H"
 
 #include "crevasse/tracking/crackTracker.hpp"
@@ -126,6 +132,21 @@ class surfaceCracks
 
         //- Move the crack points over the last time step
         void advectCrackPoints();
+
+        //- On the master: carry the cracks onto the extracted surface,
+        //  grow them, write the frame
+        void trackFrame
+        (
+            const crevasse::TriangleMesh& surface,
+            const scalar extractTime,
+            clockTime& clock
+        );
+
+        //- Put the crack edges into the mesh registry for the rheology
+        //  (crackFeedback): vectorIOFields crackSegmentStart,
+        //  crackSegmentEnd and crackSegmentInward (the unit normal into the
+        //  dense phase, grad alpha/|grad alpha|), on every processor
+        void publishCracks();
 
         surfaceCracks(const surfaceCracks&) = delete;
         void operator=(const surfaceCracks&) = delete;

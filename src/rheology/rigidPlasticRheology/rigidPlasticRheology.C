@@ -173,6 +173,23 @@ void Foam::rigidPlasticRheology::readControls()
             << exit(FatalIOError);
     }
 
+    const dictionary* cracksDict = findDict("cracks");
+    if (cracks_)
+    {
+        cracks_->read(cracksDict);
+    }
+    else
+    {
+        cracks_.reset(new crackFeedback(mesh_, cracksDict));
+    }
+    if (cracks_->active() && !rigidity_->active() && !elasticity_->active())
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry 'cracks { active true; }' in " << objectPath()
+            << " acts on the rigid regions and the elastic strain: it needs"
+            << " 'rigidity' or 'elasticity' active" << exit(FatalIOError);
+    }
+
     updateParameters();
 
     stress_.writeOpt() = active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
@@ -196,6 +213,7 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     rigidity_(),
     friction_(),
     thermal_(),
+    cracks_(),
     stress_
     (
         IOobject
@@ -264,6 +282,33 @@ void Foam::rigidPlasticRheology::correct()
 {
     // elasticity: strain update (eq 3.4)
     elasticity_->correct();
+
+    // Surface cracks: no cohesion in the cells they cut, no elastic strain
+    // across them, no rigid body across them
+    if (cracks_->active())
+    {
+        cracks_->update();
+        volScalarField& c = criterion_->cohesion();
+        if (!criterion_->cohesionParameter().varying())
+        {
+            // The uniform value: last step's cut cells are whole again
+            c = dimensionedScalar
+            (
+                c.name(),
+                c.dimensions(),
+                criterion_->cohesionParameter().uniformValue()
+            );
+        }
+        cracks_->cutCohesion(c);
+        if (elasticity_->active())
+        {
+            cracks_->releaseElasticStrain
+            (
+                mesh_.lookupObjectRef<volSymmTensorField>("E")
+            );
+        }
+        rigidity_->setCrackFaces(&cracks_->crackFaces());
+    }
 
     const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
     const volScalarField& p = mesh_.lookupObject<volScalarField>("p");

@@ -43,9 +43,21 @@ Description
         emissivity  0.9;    // epsilon [-]        (0..1, default 0)
         ambientTemperature 300;     // T_amb [K]  (> 0)
     }
+
+    cracks                  // optional: surface cracks act on the flow
+    {
+        active      false;  // needs the surfaceCracks function object
+        depth       0.05;   // d [m] (> 0): the cracks' reach below the surface
+    }
     \endverbatim
 
-    Every sub-dictionary but 'temperature' needs its 'active' switch; the
+    With 'cracks' active, the crack edges the surfaceCracks function object
+    publishes cut the cells they cross down to the depth: there the cohesion
+    is zero and the elastic strain across the crack is released, and the
+    faces they cross separate rigid bodies (crackFeedback.H).
+
+    Every sub-dictionary but 'temperature' and 'cracks' needs its 'active'
+    switch; the
     parameters of an active model are required, those of an inactive one are
     checked if given. With every model inactive the solver is interFoam.
 
@@ -94,6 +106,7 @@ SourceFiles
 #include "rigidRegions.H"
 #include "internalFriction.H"
 #include "thermalModel.H"
+#include "crackFeedback.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -132,6 +145,9 @@ class rigidPlasticRheology
 
         //- Temperature of the dense phase
         autoPtr<thermalModel> thermal_;
+
+        //- Surface cracks acting back on the flow
+        autoPtr<crackFeedback> cracks_;
 
         //- The stress of the dense phase, -p I + tau ("stress"), written
         volSymmTensorField stress_;
@@ -180,6 +196,7 @@ public:
         const rigidRegions& rigidity() const { return *rigidity_; }
         const internalFriction& friction() const { return *friction_; }
         const thermalModel& thermal() const { return *thermal_; }
+        const crackFeedback& cracks() const { return *cracks_; }
 
         //- The cohesion per cell [Pa] (uniform unless a function of T)
         const volScalarField& cohesion() const

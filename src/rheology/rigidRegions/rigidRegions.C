@@ -170,7 +170,21 @@ Foam::rigidRegions::rigidRegions
         mesh,
         dimensionedScalar("rigidBody", dimless, -1)
     ),
-    bodies_()
+    bodies_(),
+    testStress_
+    (
+        IOobject
+        (
+            "rigidityStress",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedSymmTensor(dimPressure, Zero)
+    ),
+    crackFaces_(nullptr)
 {
     read(dict);
     mesh.setFluxRequired("pRigid");
@@ -282,6 +296,15 @@ Foam::labelList Foam::rigidRegions::findBodies
                     (rigid[own[facei]] > 0.5)
                  != neighbourRigid[facei - mesh_.nInternalFaces()];
             }
+        }
+    }
+
+    // Cracks separate the material on their two sides
+    if (crackFaces_)
+    {
+        forAll(blockedFace, facei)
+        {
+            blockedFace[facei] = blockedFace[facei] || (*crackFaces_)[facei];
         }
     }
 
@@ -693,6 +716,7 @@ void Foam::rigidRegions::read(const dictionary& dict)
     const IOobject::writeOption w = active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
     rigid_.writeOpt() = w;
     rigidBody_.writeOpt() = w;
+    testStress_.writeOpt() = w;
 }
 
 
@@ -737,6 +761,16 @@ void Foam::rigidRegions::correct
     const volScalarField& alpha = mesh_.lookupObject<volScalarField>(alphaName_);
 
     markRigidCells(alpha, p, tau);
+
+    // The test stress in the dense cells, for the surface cracks to sample
+    {
+        symmTensorField& s = testStress_.primitiveFieldRef();
+        forAll(s, celli)
+        {
+            s[celli] = alpha[celli] > 0.5 ? tau[celli] : symmTensor::zero;
+        }
+        testStress_.correctBoundaryConditions();
+    }
 
     label nBodies = 0;
     labelList cellRegion;

@@ -134,6 +134,13 @@ private:
         //- The bodies of the last correct()
         List<body> bodies_;
 
+        //- The stress of the rigid test of the last correct(), in the
+        //  dense cells (the stress a rigid body holds, which cracks it)
+        volSymmTensorField testStress_;
+
+        //- Faces closed to the flood fill (cracks), or null
+        const boolList* crackFaces_;
+
 
     // Private Member Functions
 
@@ -181,6 +188,11 @@ private:
 
 
 public:
+
+    //- Close these faces (all faces of the mesh) to the flood fill that
+    //  finds the bodies, e.g. the faces cracks cross (crackFeedback); null:
+    //  none. The list must outlive the next correct().
+    void setCrackFaces(const boolList* crackFaces) { crackFaces_ = crackFaces; }
 
     //- Construct from the 'rigidity' dictionary
     rigidRegions

@@ -241,6 +241,12 @@ double CrackTracker::stateTime() const { return impl_->time; }
 
 std::vector<Vec3> CrackTracker::crackPoints() const { return impl_->cracks.points; }
 
+std::vector<std::array<int, 2>> CrackTracker::crackEdges() const {
+    std::vector<std::array<int, 2>> edges;
+    for (const CrackSet::Edge& e : impl_->cracks.edges) edges.push_back({e.a, e.b});
+    return edges;
+}
+
 void CrackTracker::moveCrackPoints(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities,
                                    double time) {
     Impl& m = *impl_;

@@ -25,6 +25,7 @@
 
 #include "crevasse/surface/mesh.hpp"
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -86,6 +87,8 @@ public:
     // moves them with its velocity field every time step (positions and velocities at
     // `time`); the next advance() then advects only from `time` on.
     std::vector<Vec3> crackPoints() const;
+    // The crack edges of the last frame: pairs of indices into crackPoints().
+    std::vector<std::array<int, 2> > crackEdges() const;
     void moveCrackPoints(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double time);
 
     // Whether a frame (or a loaded state) exists, and its time.

@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::crackFeedback
+
+Description
+    Surface cracks acting back on the flow (thesis chapter 4, the missing
+    piece it names). The surfaceCracks function object, running inside the
+    solver, publishes the crack edges on the free surface every time step
+    (vectorIOFields crackSegmentStart, crackSegmentEnd and crackSegmentInward
+    in the mesh registry: the ends of each crack edge and the unit normal
+    into the dense phase there). Each edge a b, swept into the material by
+    the crack depth d along the inward normal n, is a crack plane: the
+    quadrilateral a, b, b + d n, a + d n.
+
+    A face is a crack face when the segment between the centres of its two
+    cells crosses a crack plane (coupled faces: the centre of the cell on
+    the other processor); the cells on both sides of a crack face are cut.
+    Then, in the cut cells,
+        - the cohesion is zero (cohesion() is multiplied by 1 - crackCut);
+        - with elasticity, the elastic strain across the crack is released:
+          E <- P E P with P = I - m m, m the unit normal of the crack plane,
+          so the crack faces carry no elastic traction (sigma m = 0);
+    and the crack faces are closed to the flood fill of the rigid regions
+    (rigidRegions::setCrackFaces), so the two sides of a crack are separate
+    rigid bodies that can move apart.
+
+    Fields written at write times: crackCut (1 in cut cells), crackNormal.
+
+    Dictionary: 'cracks' in constant/rheologyProperties
+    \verbatim
+    cracks
+    {
+        active      true;
+        depth       0.05;   // d [m] (> 0): how far a crack reaches below
+                            // the surface
+    }
+    \endverbatim
+
+SourceFiles
+    crackFeedback.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef crackFeedback_H
+#define crackFeedback_H
+
+#include "volFields.H"
+#include "boolList.H"
+
+namespace Foam
+{
+
+class crackFeedback
+{
+    // Private data
+
+        const fvMesh& mesh_;
+
+        bool active_;
+
+        //- d [m]
+        scalar depth_;
+
+        //- Faces a crack plane crosses (all faces, coupled ones included)
+        boolList crackFaces_;
+
+        //- 1 in the cells on either side of a crack face
+        volScalarField crackCut_;
+
+        //- Unit normal of the crack plane in the cut cells
+        volVectorField crackNormal_;
+
+        //- Crack planes seen at the last update
+        label nPlanes_;
+
+
+public:
+
+    //- Construct from the 'cracks' dictionary (null: not active)
+    crackFeedback(const fvMesh& mesh, const dictionary* dict);
+
+    //- Read the 'cracks' dictionary (null: not active)
+    void read(const dictionary* dict);
+
+    bool active() const { return active_; }
+
+    scalar depth() const { return depth_; }
+
+    //- Find the crack faces and cut cells of the published crack edges
+    //  (none when the surfaceCracks function object publishes none)
+    void update();
+
+    //- Cohesion times (1 - crackCut)
+    void cutCohesion(volScalarField& cohesion) const;
+
+    //- E <- P E P in the cut cells
+    void releaseElasticStrain(volSymmTensorField& E) const;
+
+    const boolList& crackFaces() const { return crackFaces_; }
+
+    const volScalarField& crackCut() const { return crackCut_; }
+
+    label nPlanes() const { return nPlanes_; }
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
