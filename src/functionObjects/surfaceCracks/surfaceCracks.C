@@ -277,25 +277,17 @@ void Foam::functionObjects::surfaceCracks::publishCracks()
     Pstream::scatter(points);
     Pstream::scatter(edgeEnds);
 
-    // The direction into the dense phase at every crack point
-    const volScalarField& alpha =
-        mesh_.lookupObject<volScalarField>(settings_->alphaName);
-    const volVectorField gradAlpha(fvc::grad(alpha));
-    if (!search_.valid())
-    {
-        search_.reset(new meshSearch(mesh_));
-    }
+    // Into the dense phase: against the surface normals of the frame
     List<vector> inward(points.size(), Zero);
-    forAll(points, i)
+    if (Pstream::master() && tracker_->hasState())
     {
-        const label celli = search_->findCell(points[i], -1, true);
-        if (celli >= 0)
+        const std::vector<crevasse::Vec3> normals(tracker_->crackNormals());
+        forAll(inward, i)
         {
-            inward[i] = gradAlpha[celli];
+            inward[i] = -vector(normals[i].x(), normals[i].y(), normals[i].z());
         }
     }
-    Pstream::listCombineGather(inward, plusEqOp<vector>());
-    Pstream::listCombineScatter(inward);
+    Pstream::scatter(inward);
 
     const label nEdges = edgeEnds.size()/2;
     vectorField start(nEdges), end(nEdges), normal(nEdges);

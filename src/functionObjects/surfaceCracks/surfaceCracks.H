@@ -145,7 +145,8 @@ class surfaceCracks
         //- Put the crack edges into the mesh registry for the rheology
         //  (crackFeedback): vectorIOFields crackSegmentStart,
         //  crackSegmentEnd and crackSegmentInward (the unit normal into the
-        //  dense phase, grad alpha/|grad alpha|), on every processor
+        //  dense phase: minus the frame's surface normal at the ends), on
+        //  every processor
         void publishCracks();
 
         surfaceCracks(const surfaceCracks&) = delete;

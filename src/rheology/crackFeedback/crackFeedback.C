@@ -54,10 +54,11 @@ bool segmentCrossesTriangle
 }
 
 
-// A crack plane: the quadrilateral a, b, b + d n, a + d n as two triangles
+// A crack plane: the quadrilateral a - d n, b - d n, b + d n, a + d n as two
+// triangles
 struct crackPlane
 {
-    point a, b, c, e;   // a, b, b + d n, a + d n
+    point a, b, c, e;   // a - d n, b - d n, b + d n, a + d n
     vector normal;      // unit, perpendicular to the plane
     treeBoundBox bounds;
 
@@ -158,8 +159,11 @@ void Foam::crackFeedback::update()
     forAll(start, i)
     {
         crackPlane& cp = planes[i];
-        cp.a = start[i];
-        cp.b = end[i];
+        // Also up out of the material by the depth: where a crack has
+        // opened, its points lie on the surface down in the gap, and the
+        // lips of the gap above them are cut too
+        cp.a = start[i] - depth_*inward[i];
+        cp.b = end[i] - depth_*inward[i];
         cp.c = end[i] + depth_*inward[i];
         cp.e = start[i] + depth_*inward[i];
         const vector m((cp.b - cp.a) ^ inward[i]);

@@ -12,7 +12,9 @@ Description
     in the mesh registry: the ends of each crack edge and the unit normal
     into the dense phase there). Each edge a b, swept into the material by
     the crack depth d along the inward normal n, is a crack plane: the
-    quadrilateral a, b, b + d n, a + d n.
+    quadrilateral a - d n, b - d n, b + d n, a + d n. It reaches as far
+    out of the material as into it: where a crack has opened, its points lie
+    on the surface down in the gap, and the lips above them must be cut too.
 
     A face is a crack face when the segment between the centres of its two
     cells crosses a crack plane (coupled faces: the centre of the cell on

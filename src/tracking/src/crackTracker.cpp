@@ -226,6 +226,7 @@ struct CrackTracker::Impl {
     double time = 0;
     CrackSet cracks;               // of the last frame, its points moved to advectedTime
     std::vector<Vec3> velocity;    // at cracks.points
+    std::vector<Vec3> normal;      // surface normal at cracks.points, in its frame
     double advectedTime = 0;
 };
 
@@ -240,6 +241,11 @@ bool CrackTracker::hasState() const { return impl_->hasState; }
 double CrackTracker::stateTime() const { return impl_->time; }
 
 std::vector<Vec3> CrackTracker::crackPoints() const { return impl_->cracks.points; }
+
+std::vector<Vec3> CrackTracker::crackNormals() const {
+    return impl_->normal.size() == impl_->cracks.points.size() ? impl_->normal
+                                                               : std::vector<Vec3>(impl_->cracks.points.size(), Vec3::Zero());
+}
 
 std::vector<std::array<int, 2>> CrackTracker::crackEdges() const {
     std::vector<std::array<int, 2>> edges;
@@ -267,6 +273,7 @@ void CrackTracker::clearState() {
     impl_->advectedTime = 0;
     impl_->cracks = CrackSet();
     impl_->velocity.clear();
+    impl_->normal.clear();
 }
 
 std::string CrackTracker::describeSettings() const {
@@ -304,6 +311,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
         stats.lostPoints = stats.trackedPoints;
         m.cracks = CrackSet();
         m.velocity.clear();
+        m.normal.clear();
         m.hasState = true;
         m.time = m.advectedTime = time;
         return frame;
@@ -421,12 +429,14 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     m.cracks = cut.crackSet();
     stats.crackLength = crackSetLength(m.cracks);
     m.velocity.assign(m.cracks.points.size(), Vec3::Zero());
+    m.normal.assign(m.cracks.points.size(), Vec3::Zero());
     if (!m.cracks.points.empty()) {
         const SurfaceDistance onRetiled(retiled.mesh);
         for (std::size_t i = 0; i < m.cracks.points.size(); ++i) {
             int t = -1;
             const Vec3 p = onRetiled.closestPoint(m.cracks.points[i], &t);
             m.velocity[i] = sampleVector(retiled.mesh, s.velocityField, t, p);
+            if (t >= 0) m.normal[i] = triangleNormal(retiled.mesh, t);
         }
     }
     m.hasState = true;
@@ -440,6 +450,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
 //   time T              of the frame
 //   advectedTime T      of the crack points' positions (moveCrackPoints)
 //   velocities N        then N lines "ux uy uz", one per crack point
+//   normals N           then N lines "nx ny nz": the surface normal there
 //   crackSet            the rest is the crack set (crevasse/cracks/output.hpp)
 void CrackTracker::saveState(const std::string& path) const {
     const Impl& m = *impl_;
@@ -450,6 +461,9 @@ void CrackTracker::saveState(const std::string& path) const {
     os << "advectedTime " << m.advectedTime << "\n";
     os << "velocities " << m.velocity.size() << "\n";
     for (const Vec3& u : m.velocity) os << u.x() << ' ' << u.y() << ' ' << u.z() << "\n";
+    const std::vector<Vec3> normals = crackNormals();
+    os << "normals " << normals.size() << "\n";
+    for (const Vec3& n : normals) os << n.x() << ' ' << n.y() << ' ' << n.z() << "\n";
     os << "crackSet\n" << cracks::formatCrackSet(m.cracks);
     const std::string temp = path + ".tmp";
     {
@@ -502,6 +516,16 @@ void CrackTracker::loadState(const std::string& path) {
         if (!(next("a velocity 'ux uy uz'") >> u.x() >> u.y() >> u.z()) || !u.allFinite()) fail("expected a velocity 'ux uy uz'");
         velocity.push_back(u);
     }
+    long long normalCount = -1;
+    if (!(next("'normals N'") >> word >> normalCount) || word != "normals" || normalCount != count)
+        fail("expected 'normals " + std::to_string(count) + "' (one per velocity)");
+    std::vector<Vec3> normal;
+    normal.reserve(velocity.size());
+    for (long long i = 0; i < count; ++i) {
+        Vec3 n;
+        if (!(next("a normal 'nx ny nz'") >> n.x() >> n.y() >> n.z()) || !n.allFinite()) fail("expected a normal 'nx ny nz'");
+        normal.push_back(n);
+    }
     if (!(next("'crackSet'") >> word) || word != "crackSet") fail("expected 'crackSet'");
     const std::size_t start = std::size_t(is.tellg());
     CrackSet set;
@@ -516,6 +540,7 @@ void CrackTracker::loadState(const std::string& path) {
                            std::to_string(set.points.size()) + " crack points");
     impl_->cracks = std::move(set);
     impl_->velocity = std::move(velocity);
+    impl_->normal = std::move(normal);
     impl_->time = time;
     impl_->advectedTime = advectedTime;
     impl_->hasState = true;

@@ -92,6 +92,10 @@ TEST(CrackTracker, CracksMoveWithTheSurface) {
     EXPECT_GE(second.statistics.keptLength, 0.99 * second.statistics.previousLength);
     // ... and they moved: left where they were, most would be more than two edges off.
     EXPECT_LT(persistentCrackFraction(first.cracks, second.cracks, 0.0, 2 * h), 0.5);
+    // The surface normal at every crack point is the plane's (+z: counter-clockwise from +z).
+    const std::vector<Vec3> normals = tracker.crackNormals();
+    ASSERT_EQ(normals.size(), tracker.crackPoints().size());
+    for (const Vec3& n : normals) EXPECT_NEAR(n.z(), 1.0, 1e-12);
     // The moved cracks are as long as before (within the re-tiling's chords).
     EXPECT_NEAR(length(second.cracks), length(first.cracks), 0.05 * length(first.cracks));
 }

@@ -89,6 +89,9 @@ public:
     std::vector<Vec3> crackPoints() const;
     // The crack edges of the last frame: pairs of indices into crackPoints().
     std::vector<std::array<int, 2> > crackEdges() const;
+    // The unit normal of the surface (out of the dense phase) at each crack point in
+    // its frame (the triangle of the re-tiled surface under it); zero before any frame.
+    std::vector<Vec3> crackNormals() const;
     void moveCrackPoints(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double time);
 
     // Whether a frame (or a loaded state) exists, and its time.
