@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "elasticStrain.H"
+#include "faceMinimum.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
 #include "fvm.H"
@@ -116,103 +117,13 @@ const Foam::volScalarField& Foam::elasticStrain::alpha() const
 
 Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
 {
-    const volScalarField& a = alpha();
-
-    tmp<surfaceScalarField> tam
-    (
-        new surfaceScalarField
-        (
-            IOobject
-            (
-                "alphaMinf",
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(dimless, Zero)
-        )
-    );
-    surfaceScalarField& am = tam.ref();
-
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-    scalarField& ami = am.primitiveFieldRef();
-    forAll(ami, facei)
-    {
-        ami[facei] = min(max(min(a[own[facei]], a[nei[facei]]), 0), 1);
-    }
-
-    surfaceScalarField::Boundary& amb = am.boundaryFieldRef();
-    forAll(amb, patchi)
-    {
-        const fvPatchScalarField& ap = a.boundaryField()[patchi];
-        if (ap.size() == 0)
-        {
-            continue;
-        }
-        const scalarField aIn(ap.patchInternalField());
-        const scalarField aOut
-        (
-            ap.coupled() ? ap.patchNeighbourField()() : scalarField(ap)
-        );
-        amb[patchi] = min(max(min(aIn, aOut), scalar(0)), scalar(1));
-    }
-
-    return tam;
+    return faceFraction(alpha(), "alphaMinf");
 }
 
 
 Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceModulus() const
 {
-    const volScalarField& k = modulus_.field();
-
-    tmp<surfaceScalarField> tkf
-    (
-        new surfaceScalarField
-        (
-            IOobject
-            (
-                "modulusf",
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(dimPressure, Zero)
-        )
-    );
-    surfaceScalarField& kf = tkf.ref();
-
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-    scalarField& kfi = kf.primitiveFieldRef();
-    forAll(kfi, facei)
-    {
-        kfi[facei] = min(k[own[facei]], k[nei[facei]]);
-    }
-
-    surfaceScalarField::Boundary& kfb = kf.boundaryFieldRef();
-    forAll(kfb, patchi)
-    {
-        const fvPatchScalarField& kp = k.boundaryField()[patchi];
-        if (kp.size() == 0)
-        {
-            continue;
-        }
-        const scalarField kIn(kp.patchInternalField());
-        const scalarField kOut
-        (
-            kp.coupled() ? kp.patchNeighbourField()() : scalarField(kp)
-        );
-        kfb[patchi] = min(kIn, kOut);
-    }
-
-    return tkf;
+    return faceMinimum(modulus_.field(), "modulusf");
 }
 
 

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "thermalModel.H"
+#include "faceMinimum.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
 #include "fvm.H"
@@ -187,50 +188,12 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
     }
 
     // Conduction through the dense phase only: alpha_f kappa on the faces
-    surfaceScalarField kappaf
+    const surfaceScalarField kappaf
     (
-        IOobject
-        (
-            "kappaT",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(dimViscosity, Zero)
+        "kappaT",
+        dimensionedScalar("kappa", dimViscosity, diffusivity())
+       *faceFraction(alpha, "alphaMinT")
     );
-    {
-        const scalar kappa = diffusivity();
-        const labelUList& own = mesh_.owner();
-        const labelUList& nei = mesh_.neighbour();
-        scalarField& kf = kappaf.primitiveFieldRef();
-        forAll(kf, facei)
-        {
-            kf[facei] = kappa*min
-            (
-                max(min(alpha[own[facei]], alpha[nei[facei]]), scalar(0)),
-                scalar(1)
-            );
-        }
-        surfaceScalarField::Boundary& kb = kappaf.boundaryFieldRef();
-        forAll(kb, patchi)
-        {
-            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
-            if (ap.size() == 0)
-            {
-                continue;
-            }
-            const scalarField aIn(ap.patchInternalField());
-            const scalarField aOut
-            (
-                ap.coupled() ? ap.patchNeighbourField()() : scalarField(ap)
-            );
-            kb[patchi] =
-                kappa*min(max(min(aIn, aOut), scalar(0)), scalar(1));
-        }
-    }
 
     // Surface cooling rate r = a_s (h + h_r)/(rho c_p) [1/s], with the
     // surface area density of the dense phase a_s = 2 alpha |grad alpha|
