@@ -7,7 +7,6 @@
 #include "freeSurfaceAssembly.H"
 #include "clockTime.H"
 #include "interpolationCellPoint.H"
-#include "fvcGrad.H"
 #include "IOField.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
