@@ -6,6 +6,7 @@ add_library(crevasseSurface
     src/implicit.cpp
     src/checks.cpp
     src/weld.cpp
+    src/fileIO.cpp
     src/io.cpp
     src/ioCommon.cpp
     src/ioOff.cpp

@@ -2,6 +2,7 @@
 # points, reopen and grow. Built on the surface, retile and cracks libraries.
 add_library(crevasseTracking
     src/crackTracker.cpp
+    src/trackerState.cpp
 )
 target_include_directories(crevasseTracking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crevasseTracking PUBLIC crevasseSurface crevasseRetile crevasseCracks Eigen3::Eigen)

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@ using namespace crevasse;
 
 namespace {
 
-const char* kUsage = R"(Usage: crackPersistence PREVIOUS NEXT SURFACE [-dt DT] [-edges K]
+const char* kUsage = R"(Usage: crackPersistence PREVIOUS NEXT SURFACE [-dt DT] [-edges K] [-allowEmpty]
 
 PREVIOUS and NEXT are the cracks (line cells, e.g. postProcessing/surfaceCracks/<time>/
 cracks.vtp) of two consecutive frames, SURFACE the surface of the NEXT frame. The crack
@@ -22,7 +23,9 @@ lengths of SURFACE from a crack of NEXT:
 
     persistence <fraction> previousLength <L> nextLength <L> distance <d>
 
-Errors: "Error: <file>: <what>" on stderr, exit code 1.
+PREVIOUS without crack line cells has no persistence: an error, unless -allowEmpty is
+given (then <fraction> is printed as "none"). A DT > 0 needs the point field U (vector)
+on PREVIOUS. Errors: "Error: <file>: <what>" on stderr, exit code 1.
 )";
 
 [[noreturn]] void usageError(const std::string& what) {
@@ -55,6 +58,7 @@ double meanEdgeLength(const TriangleMesh& m) {
 int main(int argc, char** argv) {
     std::vector<std::string> files;
     double dt = 0, edges = 2;
+    bool allowEmpty = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -68,6 +72,8 @@ int main(int argc, char** argv) {
             dt = number(a, value());
         } else if (a == "-edges") {
             edges = number(a, value());
+        } else if (a == "-allowEmpty") {
+            allowEmpty = true;
         } else if (!a.empty() && a[0] == '-') {
             usageError("unknown option " + a);
         } else {
@@ -85,9 +91,25 @@ int main(int argc, char** argv) {
         const TriangleMesh surface = readMesh(files[2]);
         if (surface.empty()) throw std::runtime_error("no triangles");
         const double distance = edges * meanEdgeLength(surface);
-        const double fraction = tracking::persistentCrackFraction(previous, next, dt, distance);
-        std::cout << "persistence " << fraction << " previousLength " << lineLength(previous) << " nextLength "
+        context = files[0];
+        if (previous.lines.empty() && !allowEmpty)
+            throw std::runtime_error("no crack line cells: the persistence of no cracks is undefined "
+                                     "(-allowEmpty prints 'none' instead)");
+        const auto u = previous.pointData.find("U");
+        if (dt > 0 && !previous.lines.empty() && (u == previous.pointData.end() || u->second.kind != FieldKind::vector))
+            throw std::runtime_error("-dt " + std::to_string(dt) + " moves the crack points with the point field U, "
+                                     "but there is no vector point field U");
+        std::cout << "persistence ";
+        if (previous.lines.empty()) std::cout << "none";
+        else std::cout << tracking::persistentCrackFraction(previous, next, dt, distance);
+        std::cout << " previousLength " << lineLength(previous) << " nextLength "
                   << lineLength(next) << " distance " << distance << "\n";
+    } catch (const std::bad_alloc&) {
+        std::cerr << "Error: " << context << ": not enough memory\n";
+        return 1;
+    } catch (const MeshIOError& e) {
+        std::cerr << "Error: " << e.what() << "\n";  // names the file itself
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "Error: " << context << ": " << e.what() << "\n";
         return 1;

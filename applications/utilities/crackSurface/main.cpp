@@ -2,12 +2,14 @@
 #include "crevasse/cracks/crackSurface.hpp"
 #include "crevasse/cracks/output.hpp"
 #include "crevasse/cracks/parameters.hpp"
+#include "crevasse/surface/fileIO.hpp"
 #include "crevasse/surface/io.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,10 @@ Dictionary keywords (all optional):
 Output: line cells for the crack edges (lineData crackId, crackLength), pointData
 crackDistance (distance to the nearest crack edge) and crackTip, triangleData crackStress,
 plus the input's fields. Errors: "Error: <file>: <what>" on stderr, exit code 1, no output.
+OUT and the -saveCracks file must differ from each other and from every input (IN, -dict,
+-cracks). They are written together when everything is computed: each to a temporary
+first, then renamed into place (OUT first); an interrupted run leaves both as they were.
+A -cracks set must belong to IN: a crack edge not found in IN is an error.
 )";
 
 struct Options {
@@ -100,10 +106,26 @@ Options parseArguments(int argc, char** argv) {
     return o;
 }
 
+// No output over an input, and not both outputs to one file.
+void refuseOverwrites(const Options& o) {
+    const std::pair<const char*, std::string> inputs[] = {{"IN", o.in}, {"-dict", o.dict}, {"-cracks", o.loadCracks}};
+    const std::pair<const char*, std::string> outputs[] = {{"OUT", o.out}, {"-saveCracks", o.saveCracks}};
+    for (const auto& [outName, out] : outputs) {
+        if (out.empty()) continue;
+        for (const auto& [inName, in] : inputs)
+            if (!in.empty() && sameFile(out, in))
+                usageError(std::string(outName) + " " + out + " is the same file as " + inName + " " + in +
+                           ": refusing to overwrite an input");
+    }
+    if (!o.saveCracks.empty() && sameFile(o.out, o.saveCracks))
+        usageError("-saveCracks " + o.saveCracks + " is the same file as OUT " + o.out + ": both would be lost");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const Options o = parseArguments(argc, argv);
+    refuseOverwrites(o);
     std::string context = o.in;  // the file an error is about
     try {
         CrackParameters params;
@@ -123,24 +145,27 @@ int main(int argc, char** argv) {
             const CrackSet set = readCrackSet(o.loadCracks);
             const int lost = cracks.applyCrackSet(set);
             if (lost > 0)
-                std::cerr << "Warning: " << o.loadCracks << ": " << lost << " of " << set.edges.size()
-                          << " crack edges not found in " << o.in << " or not openable\n";
+                throw CrackInputError(o.loadCracks + ": " + std::to_string(lost) + " of " + std::to_string(set.edges.size()) +
+                                      " crack edges not found in " + o.in + " or not openable: the crack set belongs to " +
+                                      "another mesh (give the unopened output of the run that saved it)");
         }
         context = o.in;
         cracks.run();
         CrackOutputOptions out;
         out.openWidth = params.openWidth;
         const TriangleMesh result = crackOutputMesh(cracks, out);
-        if (!o.saveCracks.empty()) {
-            context = o.saveCracks;
-            writeCrackSet(cracks.crackSet(), o.saveCracks);
-        }
+        // Mesh and crack set committed together: both complete before either is renamed.
         context = o.out;
-        writeMesh(result, o.out);
+        std::vector<PendingFile> files{{o.out, writeMeshToBuffer(result, meshFormatOf(o.out), {}, o.out)}};
+        if (!o.saveCracks.empty()) files.push_back({o.saveCracks, formatCrackSet(cracks.crackSet())});
+        writeFilesTogether(files);
         const auto& st = cracks.statistics();
         std::cout << "crackSurface: " << input.triangles.size() << " -> " << result.triangles.size() << " triangles, "
                   << st.splits << " splits in " << st.iterations << " iterations, " << cracks.crackCount()
                   << " cracks, " << result.lines.size() << " crack edges\n";
+    } catch (const std::bad_alloc&) {
+        std::cerr << "Error: " << context << ": not enough memory\n";
+        return 1;
     } catch (const DictionaryError& e) {
         std::cerr << "Error: " << e.what() << "\n";  // already names file and line
         return 1;

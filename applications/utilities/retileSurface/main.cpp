@@ -1,10 +1,12 @@
 // retileSurface: re-tile a triangle surface to N vertices (Turk 1992, thesis 3.4).
 #include "crevasse/retile/retile.hpp"
+#include "crevasse/surface/fileIO.hpp"
 #include "crevasse/surface/io.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,8 @@ const char* usage =
     "  -help               this text\n"
     "\n"
     "Result: N + (distinct fixed points) vertices, same Euler characteristic, components\n"
-    "and boundary loops as IN. If an old vertex cannot be removed it is kept and reported.\n";
+    "and boundary loops as IN. If an old vertex cannot be removed it is kept and reported.\n"
+    "OUT must not be IN or the -fixed file; it is written atomically (complete or not at all).\n";
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -116,10 +119,19 @@ int main(int argc, char** argv) {
 
     const std::string& in = files[0];
     const std::string& out = files[1];
+    for (const auto& [what, input] : {std::pair<const char*, std::string>{"IN", in}, {"-fixed", fixedFile}})
+        if (!input.empty() && crevasse::sameFile(out, input)) {
+            std::cerr << "Error: OUT " << out << " is the same file as " << what << " " << input
+                      << ": refusing to overwrite an input\n";
+            return 1;
+        }
     std::string current = in;
     try {
         crevasse::meshFormatOf(out);   // refuse an unknown output format before any work
         const crevasse::TriangleMesh mesh = crevasse::readMesh(in);
+        crevasse::validateRetileInput(mesh);
+        const std::string countProblem = crevasse::checkVertexCount(mesh, options);
+        if (!countProblem.empty()) throw crevasse::RetileError(countProblem);
         if (!fixedFile.empty()) {
             current = fixedFile;
             options.fixedPoints = crevasse::readPointsFile(fixedFile);
@@ -148,6 +160,9 @@ int main(int argc, char** argv) {
         if (r.remainingOldVertices > 0)
             std::fprintf(stderr, "Warning: %s: %d old vertices could not be removed and remain in %s\n", in.c_str(),
                          r.remainingOldVertices, out.c_str());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "Error: " << current << ": not enough memory\n";
+        return 1;
     } catch (const crevasse::MeshIOError& e) {
         std::cerr << "Error: " << e.what() << "\n";   // names the file itself
         return 1;

@@ -323,7 +323,17 @@ int CrackSurface::countFailingNodes() const {
 // Iteration
 
 void CrackSurface::run() {
-    for (int i = 0; i < params_.iterations; ++i) iterate();
+    for (int i = 0; i < params_.iterations; ++i) {
+        // An iteration that neither splits nor refines nor changes a stress leaves the state
+        // as it found it; every later one would do the same again: stop (the result is the same).
+        const int splitsBefore = stats_.splits;
+        const std::size_t pointsBefore = points_.size(), trianglesBefore = tris_.size();
+        const std::vector<Vec3> stressBefore = sigma_;
+        iterate();
+        if (stats_.splits == splitsBefore && points_.size() == pointsBefore && tris_.size() == trianglesBefore &&
+            sigma_ == stressBefore)
+            break;
+    }
 }
 
 void CrackSurface::iterate() {

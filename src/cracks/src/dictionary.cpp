@@ -1,5 +1,8 @@
 #include "crevasse/cracks/dictionary.hpp"
 
+#include "crevasse/surface/fileIO.hpp"
+
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -184,11 +187,14 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& name) {
 }
 
 Dictionary Dictionary::readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw DictionaryError(path + ": cannot open dictionary file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse(ss.str(), path);
+    std::string text;
+    try {
+        text = readFileBytes(path);
+    } catch (const FileIOError& e) {
+        const std::string what = e.what();  // "<path>: <why>"
+        throw DictionaryError(path + ": dictionary file: " + what.substr(std::min(what.size(), path.size() + 2)));
+    }
+    return parse(text, path);
 }
 
 bool Dictionary::found(const std::string& keyword) const { return entry(keyword) != nullptr; }
@@ -274,6 +280,42 @@ const Dictionary& Dictionary::subDict(const std::string& keyword) const {
     return *e.subDict;
 }
 
+namespace {
+
+// Edit distance with swaps of neighbouring letters (optimal string alignment), case-insensitive.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    auto lower = [](char c) { return char(std::tolower(static_cast<unsigned char>(c))); };
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string nearestKeyword(const std::string& keyword, const std::vector<std::string>& allowed) {
+    std::string best;
+    std::size_t bestDistance = std::string::npos;
+    for (const std::string& a : allowed) {
+        if (a == "FoamFile") continue;
+        const std::size_t d = editDistance(keyword, a);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = a;
+        }
+    }
+    // Only a plausible misspelling: at most a third of the longer word changed.
+    const std::size_t longer = std::max(keyword.size(), best.size());
+    return bestDistance != std::string::npos && 3 * bestDistance <= longer ? best : std::string();
+}
+
 void Dictionary::checkKeywords(const std::vector<std::string>& allowed) const {
     for (const DictEntry& e : entries_) {
         bool ok = false;
@@ -281,7 +323,9 @@ void Dictionary::checkKeywords(const std::vector<std::string>& allowed) const {
         if (!ok) {
             std::string list;
             for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            fail(e.keyword, "unknown keyword (known: " + list + ")");
+            const std::string nearest = nearestKeyword(e.keyword, allowed);
+            fail(e.keyword, "unknown keyword" + (nearest.empty() ? std::string() : ", did you mean '" + nearest + "'?") +
+                                " (known: " + list + ")");
         }
     }
 }

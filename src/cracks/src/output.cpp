@@ -1,5 +1,7 @@
 #include "crevasse/cracks/output.hpp"
 
+#include "crevasse/surface/fileIO.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cstdio>
@@ -227,29 +229,21 @@ CrackSet parseCrackSet(const std::string& text, const std::string& name) {
 }
 
 void writeCrackSet(const CrackSet& set, const std::string& path) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw CrackInputError(path + ": cannot write crack set");
-        out << formatCrackSet(set);
-        out.flush();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw CrackInputError(path + ": writing the crack set failed");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw CrackInputError(path + ": cannot rename the written crack set into place");
+    try {
+        writeFileAtomically(path, formatCrackSet(set));
+    } catch (const FileIOError& e) {
+        throw CrackInputError(std::string(e.what()) + " (crack set)");
     }
 }
 
 CrackSet readCrackSet(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw CrackInputError(path + ": cannot open crack set");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseCrackSet(ss.str(), path);
+    std::string text;
+    try {
+        text = readFileBytes(path);
+    } catch (const FileIOError& e) {
+        throw CrackInputError(std::string(e.what()) + " (crack set)");
+    }
+    return parseCrackSet(text, path);
 }
 
 }  // namespace crevasse::cracks

@@ -42,9 +42,11 @@ void validate(const CrackParameters& p) {
     require(std::isfinite(p.stress.magnitude), "stress magnitude must be finite");
     require(std::isfinite(p.stress.scale), "stress scale must be finite");
     require(p.toughness > 0.0 && std::isfinite(p.toughness), "toughness must be > 0");
-    require(p.iterations >= 0, "iterations must be >= 0");
-    require(p.splitsPerIteration >= 1, "splitsPerIteration must be >= 1");
-    require(p.relaxationSteps >= 0, "relaxationSteps must be >= 0");
+    require(p.iterations >= 0 && p.iterations <= kMaxIterations, "iterations must lie in [0, " + std::to_string(kMaxIterations) + "]");
+    require(p.splitsPerIteration >= 1 && p.splitsPerIteration <= kMaxSplitsPerIteration,
+            "splitsPerIteration must lie in [1, " + std::to_string(kMaxSplitsPerIteration) + "]");
+    require(p.relaxationSteps >= 0 && p.relaxationSteps <= kMaxRelaxationSteps,
+            "relaxationSteps must lie in [0, " + std::to_string(kMaxRelaxationSteps) + "]");
     require(p.relaxationRate >= 0.0 && std::isfinite(p.relaxationRate), "relaxationRate must be >= 0");
     require(p.propagation >= 0.0 && p.propagation <= 1.0, "propagation (alpha) must lie in [0, 1]");
     require(p.snapAngleDeg >= 0.0 && p.snapAngleDeg < 60.0, "snapAngle must lie in [0, 60) degrees");
@@ -63,9 +65,17 @@ CrackParameters readParameters(const Dictionary& dict) {
     CrackParameters p;
     if (dict.found("stress")) p.stress = readStress(dict.subDict("stress"));
     p.toughness = dict.getScalar("toughness", p.toughness);
-    p.iterations = int(dict.getInteger("iterations", p.iterations));
-    p.splitsPerIteration = int(dict.getInteger("splitsPerIteration", p.splitsPerIteration));
-    p.relaxationSteps = int(dict.getInteger("relaxationSteps", p.relaxationSteps));
+    // Counts are bounded before they become ints: a huge count is a typing error, not hours of work.
+    auto boundedCount = [&](const char* keyword, int fallback, long long lowest, long long highest) {
+        const long long n = dict.getInteger(keyword, fallback);
+        if (n < lowest || n > highest)
+            dict.fail(keyword, std::to_string(n) + " is out of range [" + std::to_string(lowest) + ", " +
+                                   std::to_string(highest) + "]");
+        return int(n);
+    };
+    p.iterations = boundedCount("iterations", p.iterations, 0, kMaxIterations);
+    p.splitsPerIteration = boundedCount("splitsPerIteration", p.splitsPerIteration, 1, kMaxSplitsPerIteration);
+    p.relaxationSteps = boundedCount("relaxationSteps", p.relaxationSteps, 0, kMaxRelaxationSteps);
     p.relaxationRate = dict.getScalar("relaxationRate", p.relaxationRate);
     p.propagation = dict.getScalar("propagation", p.propagation);
     p.snapAngleDeg = dict.getScalar("snapAngle", p.snapAngleDeg);

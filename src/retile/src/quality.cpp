@@ -80,11 +80,15 @@ AngleStatistics angleStatistics(const TriangleMesh& mesh) {
         const auto a = triangleAngles(mesh, t);
         const double lo = std::min({a[0], a[1], a[2]});
         const double hi = std::max({a[0], a[1], a[2]});
+        if (!std::isfinite(lo) || !std::isfinite(hi)) {  // NaN/Inf corners: no angles, and no histogram bin
+            ++s.degenerateTriangles;
+            continue;
+        }
         s.smallestAngle = std::min(s.smallestAngle, lo);
         s.largestAngle = std::max(s.largestAngle, hi);
         sum += lo;
         good += lo >= 20.0;
-        s.minimumAngleHistogram[std::min(5, int(lo / 10.0))] += 1;
+        s.minimumAngleHistogram[std::clamp(int(lo / 10.0), 0, 5)] += 1;
         const Triangle& tri = mesh.triangles[t];
         double longest = 0;
         for (int k = 0; k < 3; ++k)

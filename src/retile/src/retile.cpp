@@ -2,6 +2,7 @@
 #include "crevasse/retile/retile.hpp"
 #include "crevasse/retile/steps.hpp"
 #include "crevasse/retile/surfaceDistance.hpp"
+#include "crevasse/surface/fileIO.hpp"
 
 #include <Eigen/Geometry>
 
@@ -331,9 +332,39 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     return result;
 }
 
+std::string checkVertexCount(const TriangleMesh& input, const RetileOptions& options) {
+    const int nTriangles = int(input.triangles.size());
+    const long long highest = (long long)std::floor(options.maxVerticesPerTriangle * nTriangles);
+    const SurfaceGeometry g = analyseSurface(input);
+    // The boundary points retileSurface places for a count n (same spacing as there).
+    auto boundaryNeeds = [&](long long n) {
+        const double spacing = std::sqrt(2.0 * g.totalArea / (std::sqrt(3.0) * double(n)));
+        const BoundaryPlacement b = placeBoundaryPoints(g, spacing, options.boundaryCornerAngle);
+        return (long long)(b.corners.size() + b.points.size());
+    };
+    const long long n = options.vertices;
+    if (n >= 4 && n <= highest && boundaryNeeds(n) <= n) return {};
+    long long lowest = -1;
+    for (long long m = 4; m <= highest && m <= 4 + 100000 && lowest < 0; ++m)
+        if (boundaryNeeds(m) <= m) lowest = m;
+    const std::string limits = "at least 4 and what the boundary needs, at most " +
+                               std::to_string(int(options.maxVerticesPerTriangle)) + " per input triangle (" +
+                               std::to_string(nTriangles) + (nTriangles == 1 ? " triangle" : " triangles") + ")";
+    if (lowest < 0)
+        return "no vertex count works for this surface (" + limits +
+               "): it is too coarse to re-tile; refine the input instead (e.g. subdivide its triangles)";
+    return "-vertices " + std::to_string(n) + ": this surface takes " + std::to_string(lowest) + " to " +
+           std::to_string(highest) + " vertices (" + limits + ")";
+}
+
 std::vector<Vec3> readPointsFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw RetileError(path + ": cannot open");
+    std::string text;
+    try {
+        text = readFileBytes(path);
+    } catch (const FileIOError& e) {
+        throw RetileError(e.what());
+    }
+    std::istringstream in(text);
     std::vector<Vec3> points;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {

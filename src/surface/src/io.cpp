@@ -1,11 +1,9 @@
 #include "ioDetail.hpp"
 
+#include "crevasse/surface/fileIO.hpp"
+
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
-#include <unistd.h>
 
 namespace crevasse {
 
@@ -49,31 +47,21 @@ std::string writeMeshToBuffer(const TriangleMesh& mesh, MeshFormat format, const
 
 TriangleMesh readMesh(const std::string& path) {
     const MeshFormat format = meshFormatOf(path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MeshIOError(path + ": cannot open file for reading");
-    std::ostringstream content;
-    content << in.rdbuf();
-    if (in.bad()) throw MeshIOError(path + ": read error");
-    return readMeshFromBuffer(content.str(), format, path);
+    std::string bytes;
+    try {
+        bytes = readFileBytes(path);
+    } catch (const FileIOError& e) {
+        throw MeshIOError(e.what());
+    }
+    return readMeshFromBuffer(bytes, format, path);
 }
 
 void writeMesh(const TriangleMesh& mesh, const std::string& path, const MeshWriteOptions& options) {
     const std::string bytes = writeMeshToBuffer(mesh, meshFormatOf(path), options, path);
-    // Write next to the target, then rename: readers never see a half-written file.
-    const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw MeshIOError(path + ": cannot open file for writing");
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.close();
-        if (!out) {
-            std::remove(temporary.c_str());
-            throw MeshIOError(path + ": write failed");
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        throw MeshIOError(path + ": cannot rename temporary file into place");
+    try {
+        writeFileAtomically(path, bytes);  // readers never see a half-written file
+    } catch (const FileIOError& e) {
+        throw MeshIOError(e.what());
     }
 }
 

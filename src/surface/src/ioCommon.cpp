@@ -1,5 +1,6 @@
 #include "ioDetail.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crevasse::io {
@@ -37,6 +38,25 @@ bool parseInt(std::string_view token, long long& value) {
     if (token.empty() || token[0] == '+') return false;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     return ec == std::errc() && end == token.data() + token.size();
+}
+
+std::string nonFiniteMessage(const char* what, double value) {
+    if (std::isfinite(value)) return {};
+    return std::string(what) + " is " + (std::isnan(value) ? "NaN" : "infinite") + " (only finite numbers are accepted)";
+}
+
+std::string repeatedIndexMessage(const std::vector<int>& corners, const char* element) {
+    if (corners.size() > 32) {  // long polygons: sort first, so that a check stays O(n log n)
+        std::vector<int> sorted = corners;
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) return {};
+    }
+    for (std::size_t i = 0; i < corners.size(); ++i)
+        for (std::size_t j = i + 1; j < corners.size(); ++j)
+            if (corners[i] == corners[j])
+                return std::string(element) + " uses point " + std::to_string(corners[i]) + " twice (corners " +
+                       std::to_string(i + 1) + " and " + std::to_string(j + 1) + ")";
+    return {};
 }
 
 void appendNumber(std::string& out, double value) {

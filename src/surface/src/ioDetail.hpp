@@ -94,6 +94,12 @@ void putU32(std::string& out, std::uint32_t v);
 void putF32(std::string& out, float v);
 void putF64(std::string& out, double v);
 
+// Finite-value and repeated-index checks: the message for the caller's failAt... call,
+// or empty when fine.
+std::string nonFiniteMessage(const char* what, double value);
+// First repeated entry of a face's (or line's) point list, as a message; empty if none.
+std::string repeatedIndexMessage(const std::vector<int>& corners, const char* element);
+
 // Index checks with messages.
 constexpr long long kMaxElements = 0x7fffffffLL;
 

@@ -48,19 +48,29 @@ TriangleMesh readObj(const std::string& bytes, const std::string& name) {
             if (tokens.size() < 4) failAtLine(name, n, "vertex needs 3 coordinates");
             if (nVertices >= kMaxElements) failAtLine(name, n, "too many vertices");
             Vec3 p;
-            for (int d = 0; d < 3; ++d)
+            for (int d = 0; d < 3; ++d) {
                 if (!parseDouble(tokens[std::size_t(d + 1)], p[d]))
                     failAtLine(name, n, "bad coordinate " + quote(tokens[std::size_t(d + 1)]));
+                const std::string bad = nonFiniteMessage(
+                    ("vertex " + std::to_string(nVertices + 1) + " coordinate " + quote(tokens[std::size_t(d + 1)])).c_str(), p[d]);
+                if (!bad.empty()) failAtLine(name, n, bad);
+            }
             mesh.points.push_back(p);
         } else if (keyword == "f") {
             if (tokens.size() < 4) failAtLine(name, n, "face needs at least 3 vertices");
             corners.clear();
             for (std::size_t k = 1; k < tokens.size(); ++k) corners.push_back(vertexReference(tokens[k], nVertices, name, n));
+            const std::string repeated = repeatedIndexMessage(corners, "face");
+            if (!repeated.empty()) failAtLine(name, n, repeated + " (0-based point numbers)");
             for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
         } else if (keyword == "l") {
             if (tokens.size() < 3) failAtLine(name, n, "line needs at least 2 vertices");
             corners.clear();
             for (std::size_t k = 1; k < tokens.size(); ++k) corners.push_back(vertexReference(tokens[k], nVertices, name, n));
+            for (std::size_t k = 0; k + 1 < corners.size(); ++k)
+                if (corners[k] == corners[k + 1])
+                    failAtLine(name, n, "line segment " + std::to_string(k + 1) + " starts and ends at point " +
+                                            std::to_string(corners[k]) + " (0-based)");
             for (std::size_t k = 0; k + 1 < corners.size(); ++k) mesh.lines.push_back({corners[k], corners[k + 1]});
         } else if (!isIgnoredObjStatement(keyword)) {
             failAtLine(name, n, "unknown OBJ statement " + quote(keyword));

@@ -68,8 +68,11 @@ TriangleMesh readOff(const std::string& bytes, const std::string& name) {
                        "file ends after " + std::to_string(v) + " of " + std::to_string(nVertices) + " vertices");
         if (tokens.size() < 3) failAtLine(name, lines.lineNumber(), "vertex needs 3 coordinates");
         Vec3 p;
-        for (int d = 0; d < 3; ++d)
+        for (int d = 0; d < 3; ++d) {
             if (!parseDouble(tokens[d], p[d])) failAtLine(name, lines.lineNumber(), "bad coordinate " + quote(tokens[d]));
+            const std::string bad = nonFiniteMessage(("vertex " + std::to_string(v) + " coordinate " + quote(tokens[d])).c_str(), p[d]);
+            if (!bad.empty()) failAtLine(name, lines.lineNumber(), bad);
+        }
         mesh.points.push_back(p);
     }
     mesh.triangles.reserve(std::size_t(nFaces));
@@ -94,6 +97,8 @@ TriangleMesh readOff(const std::string& bytes, const std::string& name) {
                                            std::to_string(nVertices) + ")");
             corners[std::size_t(k)] = int(index);
         }
+        const std::string repeated = repeatedIndexMessage(corners, ("face " + std::to_string(f)).c_str());
+        if (!repeated.empty()) failAtLine(name, line, repeated);
         for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
     }
     return mesh;

@@ -308,6 +308,9 @@ TriangleMesh readPly(const std::string& bytes, const std::string& name) {
                                             " out of range [0, " + std::to_string(nVertices) + ")");
                             corners.push_back(index);
                         }
+                        const std::vector<int> points(corners.begin(), corners.end());
+                        const std::string repeated = repeatedIndexMessage(points, ("face " + std::to_string(e)).c_str());
+                        if (!repeated.empty()) in.failHere(repeated);
                         for (std::size_t k = 1; k + 1 < corners.size(); ++k)
                             mesh.triangles.push_back({int(corners[0]), int(corners[k]), int(corners[k + 1])});
                     } else {
@@ -317,6 +320,8 @@ TriangleMesh readPly(const std::string& bytes, const std::string& name) {
                 }
                 const double v = (ip == i1 || ip == i2) ? double(in.integer(prop.type, "edge vertex index"))
                                                         : in.value(prop.type, "property value");
+                if (!std::isfinite(v) && (ip == ix || ip == iy || ip == iz || columnOf[p] >= 0))
+                    in.failHere(nonFiniteMessage(("'" + element.name + "' " + std::to_string(e) + " property '" + prop.name + "'").c_str(), v));
                 if (ip == ix) point.x() = v;
                 else if (ip == iy) point.y() = v;
                 else if (ip == iz) point.z() = v;
@@ -330,6 +335,7 @@ TriangleMesh readPly(const std::string& bytes, const std::string& name) {
                     if (index < 0 || index >= nVertices)
                         in.failHere("edge " + std::to_string(e) + ": vertex index " + std::to_string(index) +
                                     " out of range [0, " + std::to_string(nVertices) + ")");
+                if (v1 == v2) in.failHere("edge " + std::to_string(e) + " starts and ends at point " + std::to_string(v1));
                 mesh.lines.push_back({int(v1), int(v2)});
             }
             if (static_cast<long long>(mesh.triangles.size()) > kMaxElements) in.failHere("too many triangles");

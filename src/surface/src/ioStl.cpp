@@ -36,6 +36,14 @@ private:
     std::unordered_map<std::array<std::uint64_t, 3>, int, KeyHash> index_;
 };
 
+// STL has no indices: a facet with two bit-identical corners welds to a repeated point.
+template <class Fail>
+void checkCorners(const Triangle& tri, std::uint32_t facet, const std::string&, Fail failHere) {
+    const std::string repeated =
+        repeatedIndexMessage({tri[0], tri[1], tri[2]}, ("facet " + std::to_string(facet)).c_str());
+    if (!repeated.empty()) failHere(repeated + ": two identical corners");
+}
+
 bool looksBinary(const std::string& bytes) {
     if (bytes.size() < 84) return false;
     const std::uint64_t count = std::uint64_t(std::uint8_t(bytes[80])) | std::uint64_t(std::uint8_t(bytes[81])) << 8 |
@@ -71,9 +79,15 @@ TriangleMesh readBinaryStl(const std::string& bytes, const std::string& name) {
         Triangle tri;
         for (int c = 0; c < 3; ++c) {
             Vec3 p;
-            for (int d = 0; d < 3; ++d) p[d] = in.f32("vertex");
+            for (int d = 0; d < 3; ++d) {
+                const std::size_t at = in.position();
+                p[d] = in.f32("vertex");
+                const std::string bad = nonFiniteMessage(("triangle " + std::to_string(t) + " vertex coordinate").c_str(), p[d]);
+                if (!bad.empty()) failAtByte(name, at, bad);
+            }
             tri[c] = welder.add(p);
         }
+        checkCorners(tri, t, name, [&](const std::string& what) { failAtByte(name, in.position(), what); });
         in.u16("attribute");
         mesh.triangles.push_back(tri);
     }
@@ -146,9 +160,15 @@ TriangleMesh readAsciiStl(const std::string& bytes, const std::string& name) {
         for (int c = 0; c < 3; ++c) {
             in.expect("vertex");
             Vec3 p;
-            for (int d = 0; d < 3; ++d) p[d] = in.number("coordinate");
+            for (int d = 0; d < 3; ++d) {
+                p[d] = in.number("coordinate");
+                const std::string bad =
+                    nonFiniteMessage(("facet " + std::to_string(mesh.triangles.size()) + " vertex coordinate").c_str(), p[d]);
+                if (!bad.empty()) failAtLine(name, in.line(), bad);
+            }
             tri[c] = welder.add(p);
         }
+        checkCorners(tri, std::uint32_t(mesh.triangles.size()), name, [&](const std::string& what) { failAtLine(name, in.line(), what); });
         in.expect("endloop");
         in.expect("endfacet");
         if (static_cast<long long>(mesh.triangles.size()) >= kMaxElements) failAtLine(name, in.line(), "too many triangles");

@@ -141,9 +141,72 @@ std::string withPointDataForEveryPiece(const std::string& bytes) {
     return out;
 }
 
+// Value of attribute `key` in the tag starting at `tag` (up to its '>'); false if absent.
+bool tagAttribute(const std::string& bytes, std::size_t tag, std::size_t tagEnd, const std::string& key, std::string& value) {
+    for (std::size_t at = bytes.find(key, tag); at < tagEnd; at = bytes.find(key, at + 1)) {
+        const char before = bytes[at - 1];
+        if (before != ' ' && before != '\t' && before != '\n' && before != '\r') continue;
+        std::size_t i = at + key.size();
+        while (i < tagEnd && (bytes[i] == ' ' || bytes[i] == '\t')) ++i;
+        if (i >= tagEnd || bytes[i] != '=') continue;
+        ++i;
+        while (i < tagEnd && (bytes[i] == ' ' || bytes[i] == '\t')) ++i;
+        if (i >= tagEnd || (bytes[i] != '"' && bytes[i] != '\'')) continue;
+        const std::size_t close = bytes.find(bytes[i], i + 1);
+        if (close == std::string::npos || close > tagEnd) continue;
+        value = bytes.substr(i + 1, close - i - 1);
+        return true;
+    }
+    return false;
+}
+
+// VTK allocates what a Piece's counts (and an array's NumberOfComponents) claim before it
+// reads any data, and answers a huge claim with std::bad_alloc: refuse claims the file
+// cannot hold first. The smallest data are 1 byte per value (Int8), zlib packs at most
+// 1032 bytes into one, so no piece of a file of S bytes holds more than 1032 S values.
+void checkClaimedCounts(const std::string& bytes, const std::string& name) {
+    const std::size_t xmlEnd = std::min(bytes.size(), bytes.find("<AppendedData"));
+    const long double room = 1032.0L * (long double)(bytes.size()) + 1024.0L;
+    long long largestCount = 0;
+    for (std::size_t at = bytes.find('<'); at < xmlEnd; at = bytes.find('<', at + 1)) {
+        const bool piece = bytes.compare(at, 6, "<Piece") == 0, array = bytes.compare(at, 10, "<DataArray") == 0;
+        if (!piece && !array) continue;
+        const std::size_t tagEnd = std::min(xmlEnd, bytes.find('>', at));
+        const char* keys[] = {"NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys",
+                              "NumberOfComponents"};
+        for (const char* key : keys) {
+            const bool components = std::string(key) == "NumberOfComponents";
+            if (components != array) continue;
+            std::string text;
+            if (!tagAttribute(bytes, at, tagEnd, key, text)) continue;
+            long long count = 0;
+            if (!parseInt(text, count) || count < 0)
+                fail(name, std::string("VTK XML PolyData: ") + (piece ? "Piece" : "DataArray") + " attribute " + key +
+                               "=" + quote(text) + " is not a count");
+            const long long values = components ? count * std::max(largestCount, 1LL) : count;
+            if (count > kMaxElements || (long double)(values) > room)
+                fail(name, std::string("VTK XML PolyData: ") + (piece ? "Piece" : "DataArray") + " attribute " + key +
+                               "=" + quote(text) + " claims more than the file's " + std::to_string(bytes.size()) +
+                               " bytes can hold");
+            if (!components) largestCount = std::max(largestCount, count);
+        }
+    }
+}
+
+// Values of an array that must be finite (a cell part that is all NaN is padding, see io.hpp).
+void checkFinite(const std::vector<double>& values, int components, const std::string& name, const char* where,
+                 const std::string& arrayName) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i]))
+            fail(name, std::string("VTK XML PolyData: ") + where + " array '" + arrayName + "' tuple " +
+                           std::to_string(i / std::size_t(components)) + ": " +
+                           nonFiniteMessage("a value", values[i]));
+}
+
 }  // namespace
 
 TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
+    checkClaimedCounts(bytes, name);
     VtkErrorCapture capture;
     auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     capture.watch(reader);
@@ -163,6 +226,9 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
     for (vtkIdType i = 0; i < nPoints; ++i) {
         double p[3];
         poly->GetPoint(i, p);
+        for (int d = 0; d < 3; ++d)
+            if (!std::isfinite(p[d]))
+                fail(name, "VTK XML PolyData: point " + std::to_string(i) + ": " + nonFiniteMessage("a coordinate", p[d]));
         mesh.points.emplace_back(p[0], p[1], p[2]);
     }
 
@@ -182,6 +248,10 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
     if (vtkCellArray* lines = poly->GetLines()) {
         for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++cellId) {
             checkIds(n, ids, "line");
+            for (vtkIdType k = 0; k + 1 < n; ++k)
+                if (ids[k] == ids[k + 1])
+                    fail(name, "VTK XML PolyData: line cell " + std::to_string(cellId) + " segment " + std::to_string(k) +
+                                   " starts and ends at point " + std::to_string(ids[k]));
             for (vtkIdType k = 0; k + 1 < n; ++k) {
                 mesh.lines.push_back({int(ids[k]), int(ids[k + 1])});
                 lineCell.push_back(cellId);
@@ -192,6 +262,9 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
         for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++cellId) {
             checkIds(n, ids, "polygon");
             if (n < 3) fail(name, "VTK XML PolyData: polygon cell " + std::to_string(cellId) + " has fewer than 3 points");
+            const std::string repeated =
+                repeatedIndexMessage(std::vector<int>(ids, ids + n), ("polygon cell " + std::to_string(cellId)).c_str());
+            if (!repeated.empty()) fail(name, "VTK XML PolyData: " + repeated);
             for (vtkIdType k = 1; k + 1 < n; ++k) {
                 mesh.triangles.push_back({int(ids[0]), int(ids[k]), int(ids[k + 1])});
                 triangleCell.push_back(cellId);
@@ -202,6 +275,8 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
         for (strips->InitTraversal(); strips->GetNextCell(n, ids); ++cellId) {
             checkIds(n, ids, "strip");
             for (vtkIdType k = 0; k + 2 < n; ++k) {
+                // Repeated points in a strip turn it (degenerate triangles): not triangles.
+                if (ids[k] == ids[k + 1] || ids[k + 1] == ids[k + 2] || ids[k] == ids[k + 2]) continue;
                 if (k % 2 == 0) mesh.triangles.push_back({int(ids[k]), int(ids[k + 1]), int(ids[k + 2])});
                 else mesh.triangles.push_back({int(ids[k + 1]), int(ids[k]), int(ids[k + 2])});
                 triangleCell.push_back(cellId);
@@ -219,6 +294,7 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
         field.kind = kind;
         field.values.reserve(std::size_t(nPoints) * std::size_t(componentCount(kind)));
         for (vtkIdType t = 0; t < nPoints; ++t) appendTuple(array, t, field.values);
+        checkFinite(field.values, componentCount(kind), name, "point data", arrayName(array, i));
         mesh.pointData.emplace(arrayName(array, i), std::move(field));
     }
     vtkCellData* cellData = poly->GetCellData();
@@ -232,7 +308,10 @@ TriangleMesh readVtp(const std::string& bytes, const std::string& name) {
             field.kind = kind;
             field.values.reserve(cells->size() * std::size_t(componentCount(kind)));
             for (vtkIdType c : *cells) appendTuple(array, c, field.values);
-            if (!allNaN(field.values)) target->emplace(arrayName(array, i), std::move(field));
+            if (allNaN(field.values)) continue;
+            checkFinite(field.values, componentCount(kind), name, cells == &lineCell ? "line cell data" : "triangle cell data",
+                        arrayName(array, i));
+            target->emplace(arrayName(array, i), std::move(field));
         }
     }
     return mesh;

@@ -1,11 +1,14 @@
 #include "crevasse/tracking/crackTracker.hpp"
 
+#include "trackerState.hpp"
+
 #include "crevasse/cracks/crackSurface.hpp"
 #include "crevasse/cracks/dictionary.hpp"
 #include "crevasse/cracks/output.hpp"
 #include "crevasse/cracks/parameters.hpp"
 #include "crevasse/retile/retile.hpp"
 #include "crevasse/retile/surfaceDistance.hpp"
+#include "crevasse/surface/fileIO.hpp"
 #include "crevasse/surface/topology.hpp"
 
 #include <Eigen/Geometry>
@@ -465,84 +468,26 @@ void CrackTracker::saveState(const std::string& path) const {
     os << "normals " << normals.size() << "\n";
     for (const Vec3& n : normals) os << n.x() << ' ' << n.y() << ' ' << n.z() << "\n";
     os << "crackSet\n" << cracks::formatCrackSet(m.cracks);
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out << os.str();
-        out.close();
-        if (!out) {
-            std::remove(temp.c_str());
-            throw TrackerError(path + ": cannot write the crack state");
-        }
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        std::remove(temp.c_str());
-        throw TrackerError(path + ": cannot write the crack state");
+    try {
+        writeFileAtomically(path, os.str());
+    } catch (const FileIOError& e) {
+        throw TrackerError(std::string(e.what()) + " (crack state)");
     }
 }
 
 void CrackTracker::loadState(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw TrackerError(path + ": cannot open the crack state");
-    std::ostringstream all;
-    all << in.rdbuf();
-    const std::string text = all.str();
-    std::istringstream is(text);
-    int lineNo = 0;
-    std::string line;
-    auto next = [&](const char* what) {
-        if (!std::getline(is, line)) throw TrackerError(path + ": line " + std::to_string(lineNo + 1) + ": expected " + what);
-        ++lineNo;
-        return std::istringstream(line);
-    };
-    auto fail = [&](const std::string& what) -> void {
-        throw TrackerError(path + ": line " + std::to_string(lineNo) + ": " + what);
-    };
-    std::string word;
-    int version = 0;
-    if (!(next("the header 'crevasseCrackTracker 1'") >> word >> version) || word != "crevasseCrackTracker" || version != 1)
-        fail("expected the header 'crevasseCrackTracker 1'");
-    double time = 0;
-    if (!(next("'time T'") >> word >> time) || word != "time" || !std::isfinite(time)) fail("expected 'time T'");
-    double advectedTime = 0;
-    if (!(next("'advectedTime T'") >> word >> advectedTime) || word != "advectedTime" || !(advectedTime >= time))
-        fail("expected 'advectedTime T' with T not before the time");
-    long long count = -1;
-    if (!(next("'velocities N'") >> word >> count) || word != "velocities" || count < 0) fail("expected 'velocities N'");
-    std::vector<Vec3> velocity;
-    velocity.reserve(std::size_t(std::min<long long>(count, 1 << 20)));
-    for (long long i = 0; i < count; ++i) {
-        Vec3 u;
-        if (!(next("a velocity 'ux uy uz'") >> u.x() >> u.y() >> u.z()) || !u.allFinite()) fail("expected a velocity 'ux uy uz'");
-        velocity.push_back(u);
-    }
-    long long normalCount = -1;
-    if (!(next("'normals N'") >> word >> normalCount) || word != "normals" || normalCount != count)
-        fail("expected 'normals " + std::to_string(count) + "' (one per velocity)");
-    std::vector<Vec3> normal;
-    normal.reserve(velocity.size());
-    for (long long i = 0; i < count; ++i) {
-        Vec3 n;
-        if (!(next("a normal 'nx ny nz'") >> n.x() >> n.y() >> n.z()) || !n.allFinite()) fail("expected a normal 'nx ny nz'");
-        normal.push_back(n);
-    }
-    if (!(next("'crackSet'") >> word) || word != "crackSet") fail("expected 'crackSet'");
-    const std::size_t start = std::size_t(is.tellg());
-    CrackSet set;
+    std::string text;
     try {
-        set = cracks::parseCrackSet(start < text.size() ? text.substr(start) : std::string(), path + " (crack set after line " +
-                                                                             std::to_string(lineNo) + ")");
-    } catch (const cracks::CrackInputError& e) {
-        throw TrackerError(e.what());
+        text = readFileBytes(path);
+    } catch (const FileIOError& e) {
+        throw TrackerError(std::string(e.what()) + " (crack state)");
     }
-    if (set.points.size() != velocity.size())
-        throw TrackerError(path + ": " + std::to_string(velocity.size()) + " velocities for " +
-                           std::to_string(set.points.size()) + " crack points");
-    impl_->cracks = std::move(set);
-    impl_->velocity = std::move(velocity);
-    impl_->normal = std::move(normal);
-    impl_->time = time;
-    impl_->advectedTime = advectedTime;
+    TrackerState state = parseTrackerState(text, path);
+    impl_->cracks = std::move(state.cracks);
+    impl_->velocity = std::move(state.velocity);
+    impl_->normal = std::move(state.normal);
+    impl_->time = state.time;
+    impl_->advectedTime = state.advectedTime;
     impl_->hasState = true;
 }
 

@@ -79,7 +79,8 @@ public:
     // Validates the mesh (CrackInputError) and sets the element stresses from params.stress.
     CrackSurface(const TriangleMesh& input, const CrackParameters& params);
 
-    // N_T iterations; each: up to eta splits, then R relaxation steps.
+    // N_T iterations; each: up to eta splits, then R relaxation steps. Stops early after an
+    // iteration that changed nothing (no split, no new vertex, the same stresses bit for bit).
     void run();
     void iterate();
     void relax(int steps);

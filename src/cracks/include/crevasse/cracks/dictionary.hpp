@@ -58,7 +58,8 @@ public:
 
     // Error naming this dictionary's file, the line of `keyword` and the keyword.
     [[noreturn]] void fail(const std::string& keyword, const std::string& what) const;
-    // Rejects keywords not in `allowed` (catches misspelt parameters).
+    // Rejects keywords not in `allowed` (catches misspelt parameters), naming the nearest
+    // allowed keyword when the unknown one looks like a misspelling of it.
     void checkKeywords(const std::vector<std::string>& allowed) const;
 
 private:
@@ -68,5 +69,9 @@ private:
     const DictEntry& require(const std::string& keyword) const;
     friend class DictParser;
 };
+
+// The keyword of `allowed` nearest to `keyword` (edit distance, case-insensitive) if at
+// most a third of its letters differ; empty otherwise.
+std::string nearestKeyword(const std::string& keyword, const std::vector<std::string>& allowed);
 
 }  // namespace crevasse::cracks

@@ -45,7 +45,7 @@ std::vector<double> distanceToSegments(const std::vector<Vec3>& points, const st
 
 std::string formatCrackSet(const CrackSet& set);
 CrackSet parseCrackSet(const std::string& text, const std::string& name);  // CrackInputError "<name>: line N: ..."
-void writeCrackSet(const CrackSet& set, const std::string& path);          // temp file + rename
+void writeCrackSet(const CrackSet& set, const std::string& path);          // writeFileAtomically
 CrackSet readCrackSet(const std::string& path);
 
 }  // namespace crevasse::cracks

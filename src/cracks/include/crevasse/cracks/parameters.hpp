@@ -12,9 +12,10 @@
 //         // scale   1;                   //   scale (point data is averaged if no triangle data)
 //     }
 //     toughness           0.02;   // tau   (> 0): a node fails when v+ of zeta exceeds it
-//     iterations          150;    // N_T   (>= 0)
-//     splitsPerIteration  6;      // eta   (>= 1)
-//     relaxationSteps     3;      // R     (>= 0)
+//     iterations          150;    // N_T   (0 ... 100000; the run stops early once an
+//                                 //        iteration changes nothing: no split, same stress)
+//     splitsPerIteration  6;      // eta   (1 ... 1000000)
+//     relaxationSteps     3;      // R     (0 ... 10000)
 //     relaxationRate      0.005;  // dt    (>= 0; explicit steps: diverge above ~0.15)
 //     propagation         0.95;   // alpha in [0, 1]
 //     snapAngle           15;     // degrees: use an existing edge closer than this
@@ -37,6 +38,11 @@
 #include <string>
 
 namespace crevasse::cracks {
+
+// Upper bounds of the counts (a larger value is refused naming the keyword).
+constexpr int kMaxIterations = 100000;
+constexpr int kMaxSplitsPerIteration = 1000000;
+constexpr int kMaxRelaxationSteps = 10000;
 
 struct StressSource {
     enum class Type { isotropic, directional, field } type = Type::isotropic;

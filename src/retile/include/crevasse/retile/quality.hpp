@@ -29,7 +29,7 @@ struct AngleStatistics {
     double largestAngle = 0;
     double meanMinimumAngle = 0;  // mean over triangles of their smallest angle
     double fractionMinimumAtLeast20 = 0;  // share of triangles whose smallest angle >= 20 deg
-    int degenerateTriangles = 0;  // area <= 1e-12 * (longest edge)^2
+    int degenerateTriangles = 0;  // area <= 1e-12 * (longest edge)^2, or a non-finite corner
     std::array<int, 6> minimumAngleHistogram{};   // smallest angle in [0,10), [10,20) ... [50,60]
 };
 // Angles of triangle t in degrees.

@@ -82,6 +82,11 @@ void validateRetileInput(const TriangleMesh& input);
 
 RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& options);
 
+// Whether options.vertices suits this (valid) input: empty if so, else one message with
+// the counts it takes (at least 4 and the points its boundary needs, at most
+// maxVerticesPerTriangle per input triangle), or that none works (too coarse a mesh).
+std::string checkVertexCount(const TriangleMesh& input, const RetileOptions& options);
+
 // Reads fixed points: one "x y z" per line, '#' starts a comment.
 // Throws RetileError naming file and line.
 std::vector<Vec3> readPointsFile(const std::string& path);

@@ -25,18 +25,22 @@
 //         (xx xy xz yy yz zz, OpenFOAM order) on reading. Cell data holds the lines first,
 //         then the triangles (VTK's cell order); a field that exists only on one of the
 //         two is padded with NaN on the other, and on reading a part that is all NaN is
-//         dropped. Reading also accepts polygons (fan-triangulated), triangle strips,
+//         dropped. Reading also accepts polygons (fan-triangulated), triangle strips (their
+//         degenerate turning triangles skipped),
 //         polylines (split into segments), any numeric array type and 9-component tensors
 //         (stored as their symmetric part); vertex cells and arrays of other sizes are ignored.
 //         (VTK 9.1 crashes on a bad cell data array in a piece without PointData; such
 //         pieces get an empty PointData element before VTK parses them.)
 //
 // Errors throw MeshIOError with a message "<file>: line N: <what>" (text formats) or
-// "<file>: byte offset N: <what>" (binary), for missing files, unknown extensions,
-// truncated files, bad numbers, counts larger than the file can hold (checked before
-// anything is allocated) and out-of-range indices.
-// Writing goes to a temporary file in the same directory that is renamed over the
-// target at the end, so a failed write leaves no partial output.
+// "<file>: byte offset N: <what>" (binary), for missing files and folders (with the
+// system's reason), unknown extensions, truncated files, bad numbers, NaN or infinite
+// coordinates and field values, counts larger than the file can hold (checked before
+// anything is allocated, for .vtp before VTK parses the file), out-of-range indices and
+// faces or line cells that repeat a point. (The one exception: a .vtp cell field that is
+// NaN on all lines or on all triangles is the padding described above and is dropped.)
+// Writing goes through writeFileAtomically (crevasse/surface/fileIO.hpp): a failed or
+// interrupted write leaves the target as it was.
 #pragma once
 
 #include "crevasse/surface/mesh.hpp"
