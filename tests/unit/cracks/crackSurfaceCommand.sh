@@ -79,9 +79,20 @@ printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 
 expectError "Error: fin.off: broken mesh: edge (0, 1) is shared by 3 triangles (non-manifold)" fin.off out.vtp
 expectError "Error: missing.off" missing.off out.vtp
 expectError "unknown option -bogus" grid.off out.vtp -bogus
-expectError "Error: nodict: cannot open dictionary file" grid.off out.vtp -dict nodict
+expectError "Error: nodict: dictionary file: cannot open for reading: No such file or directory" grid.off out.vtp -dict nodict
 printf 'crevasseCrackSet 1\npoints 1\n0 0\n' > bad.cracks
 expectError "Error: bad.cracks: line 3: point 0" grid.off out.vtp -dict crackDict -cracks bad.cracks
+
+# Issue 16: no output over an input; the crack set must belong to IN; outputs written together.
+cp grid.off keep.off
+expectError "OUT keep.off is the same file as IN keep.off" keep.off keep.off
+expectError "-saveCracks keep.off is the same file as IN keep.off" keep.off out.vtp -saveCracks keep.off
+expectError "-saveCracks out.vtp is the same file as OUT out.vtp" grid.off out.vtp -saveCracks out.vtp
+cmp -s keep.off grid.off || fail "an input was changed by a refused run"
+awk 'NR == 3 { $1 += 0.001 } { print }' grid.off > moved.off
+"$exe" moved.off moved.vtp > /dev/null 2>&1 || fail "run on moved.off failed"
+expectError "crack edges not found in moved.vtp or not openable: the crack set belongs to another mesh" moved.vtp out.vtp -dict continueDict -cracks a.cracks
+ls ./*.tmp* > /dev/null 2>&1 && fail "temporary files left: $(ls ./*.tmp*)"
 
 if [ $failures -eq 0 ]; then echo "crackSurface command: all checks passed"; fi
 exit $((failures > 0))

@@ -645,3 +645,50 @@ TEST(CrackGrowth, CracksOnATorusAndABumpyPatch) {
         ++shape;
     }
 }
+
+// Issue 16: run() stops once an iteration changes nothing, and stopping changes nothing.
+namespace {
+void expectSameState(const CrackSurface& a, const CrackSurface& b) {
+    ASSERT_EQ(a.pointCount(), b.pointCount());
+    ASSERT_EQ(a.triangleCount(), b.triangleCount());
+    const auto ea = a.crackEdges(), eb = b.crackEdges();
+    ASSERT_EQ(ea.size(), eb.size());
+    for (std::size_t i = 0; i < ea.size(); ++i) {
+        EXPECT_EQ(ea[i].a, eb[i].a);
+        EXPECT_EQ(ea[i].b, eb[i].b);
+    }
+    for (int t = 0; t < a.triangleCount(); ++t) ASSERT_TRUE(a.stress(t) == b.stress(t)) << "triangle " << t;
+}
+}  // namespace
+
+TEST(CrackGrowth, RunStopsWhenNothingChangesAndTheResultIsTheSame) {
+    const TriangleMesh mesh = irregularSquare();
+    // Below the toughness, without relaxation: the first iteration changes nothing.
+    CrackParameters calm = isotropic(kMaxIterations);
+    calm.stress.magnitude = 0.5;
+    calm.relaxationSteps = 0;
+    CrackSurface quiet(mesh, calm);
+    quiet.run();
+    EXPECT_EQ(quiet.statistics().iterations, 1);
+    EXPECT_EQ(quiet.statistics().splits, 0);
+    // Above it, without relaxation: cracks grow until no node can split, then the run stops
+    // far before its 100000 iterations; more iterations by hand give exactly the same state.
+    CrackParameters frozen = isotropic(kMaxIterations);
+    frozen.relaxationSteps = 0;
+    CrackSurface stopped(mesh, frozen);
+    stopped.run();
+    const int used = stopped.statistics().iterations;
+    std::cout << "[ facts    ] no relaxation: stopped after " << used << " of " << kMaxIterations << " iterations, "
+              << stopped.statistics().splits << " splits\n";
+    EXPECT_GT(stopped.statistics().splits, 10);
+    EXPECT_LT(used, 2000);
+    CrackSurface byHand(mesh, frozen);
+    for (int i = 0; i < used + 20; ++i) byHand.iterate();
+    expectSameState(stopped, byHand);
+    // With relaxation (the defaults): run() equals the same number of iterate() calls.
+    CrackSurface relaxed(mesh, isotropic(60));
+    relaxed.run();
+    CrackSurface relaxedByHand(mesh, isotropic(60));
+    for (int i = 0; i < relaxed.statistics().iterations; ++i) relaxedByHand.iterate();
+    expectSameState(relaxed, relaxedByHand);
+}

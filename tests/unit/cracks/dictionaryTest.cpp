@@ -90,7 +90,8 @@ TEST(CrackDictionary, ErrorsNameFileLineAndKeyword) {
     EXPECT_EQ(errorOf("stress { type isotropic;"), "crackDict: line 1: sub-dictionary opened here is not closed with '}'");
     EXPECT_EQ(errorOf("/* open"), "crackDict: line 1: unterminated /* comment");
     EXPECT_EQ(errorOf("clampFactor 0.5;"), "crackDict: line 1: keyword 'clampFactor': must be 0 (no clamp) or >= 1");
-    EXPECT_EQ(errorOf("splitsPerIteration 0;"), "crackDict: line 1: keyword 'splitsPerIteration': must be >= 1");
+    EXPECT_EQ(errorOf("splitsPerIteration 0;"),
+              "crackDict: line 1: keyword 'splitsPerIteration': 0 is out of range [1, 1000000]");
     EXPECT_NO_THROW(readParameters(Dictionary::parse("clampFactor 0; // no clamp", "d")));
 }
 
@@ -99,6 +100,35 @@ TEST(CrackDictionary, MissingFileIsAnError) {
         readParametersFile("/nonexistent/crackDict");
         FAIL();
     } catch (const DictionaryError& e) {
-        EXPECT_EQ(std::string(e.what()), "/nonexistent/crackDict: cannot open dictionary file");
+        EXPECT_EQ(std::string(e.what()),
+                  "/nonexistent/crackDict: dictionary file: cannot open for reading: No such file or directory");
     }
+}
+
+// Issue 16: counts are bounded before they become ints; misspelt keywords name the nearest.
+TEST(CrackDictionary, CountsHaveUpperBounds) {
+    EXPECT_EQ(errorOf("iterations 2000000000;"),
+              "crackDict: line 1: keyword 'iterations': 2000000000 is out of range [0, 100000]");
+    EXPECT_EQ(errorOf("iterations 4294967297;"),  // 2^32 + 1: would be 1 as an int
+              "crackDict: line 1: keyword 'iterations': 4294967297 is out of range [0, 100000]");
+    EXPECT_EQ(errorOf("relaxationSteps 10001;"),
+              "crackDict: line 1: keyword 'relaxationSteps': 10001 is out of range [0, 10000]");
+    EXPECT_EQ(errorOf("iterations -1;"), "crackDict: line 1: keyword 'iterations': -1 is out of range [0, 100000]");
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 100000; relaxationSteps 10000;", "d")));
+    CrackParameters p;
+    p.iterations = 100001;
+    EXPECT_THROW(validate(p), std::invalid_argument);
+}
+
+TEST(CrackDictionary, UnknownKeywordsNameTheNearestOne) {
+    EXPECT_EQ(errorOf("tougness 0.1;").rfind(
+                  "crackDict: line 1: keyword 'tougness': unknown keyword, did you mean 'toughness'? (known: ", 0),
+              0u);
+    EXPECT_NE(errorOf("stress { tpye isotropic; }").find("'tpye': unknown keyword, did you mean 'type'?"), std::string::npos);
+    EXPECT_NE(errorOf("Iterations 3;").find("did you mean 'iterations'?"), std::string::npos);
+    // Nothing near: no guess.
+    const std::string far = errorOf("viscosity 3;");
+    EXPECT_NE(far.find("'viscosity': unknown keyword (known: "), std::string::npos) << far;
+    EXPECT_EQ(nearestKeyword("relaxationStep", {"relaxationSteps", "relaxationRate"}), "relaxationSteps");
+    EXPECT_EQ(nearestKeyword("xyz", {"seed", "toughness"}), "");
 }

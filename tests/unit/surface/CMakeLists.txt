@@ -4,6 +4,7 @@ add_executable(surfaceTests
     ioTest.cpp
     checksTest.cpp
     weldTest.cpp
+    fileIOTest.cpp
 )
 find_package(VTK COMPONENTS CommonCore CommonDataModel IOXML REQUIRED)
 target_link_libraries(surfaceTests PRIVATE crevasseSurface GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -386,3 +386,87 @@ TEST(MeshIO, VtpBadCellArrayWithoutPointDataIsAnErrorNotACrash) {
     expectFailureMentions(std::string(CREVASSE_SOURCE_DIR) + "/tests/fuzz/corpus/vtp/badCellArrayNoPointData.vtp",
                           {"badCellArrayNoPointData.vtp", "VTK XML PolyData"});
 }
+
+// Issue 16: NaN/Inf, repeated points in a face, impossible .vtp counts, folders.
+TEST(MeshIO, NonFiniteCoordinatesAndDataAreRefusedInEveryFormat) {
+    const std::string dir = tempDir();
+    writeText(dir + "nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+    expectFailureMentions(dir + "nan.off", {"nan.off", "line 4", "vertex 1", "NaN"});
+    writeText(dir + "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 -inf\nf 1 2 3\n");
+    expectFailureMentions(dir + "inf.obj", {"inf.obj", "line 3", "infinite"});
+    writeText(dir + "nan.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 nan\n"
+                                "endloop\nendfacet\nendsolid x\n");
+    expectFailureMentions(dir + "nan.stl", {"nan.stl", "line 6", "NaN"});
+    const std::string plyHead = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nproperty float T\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    writeText(dir + "nanField.ply", plyHead + "0 0 0 1\n1 0 0 inf\n0 1 0 3\n3 0 1 2\n");
+    expectFailureMentions(dir + "nanField.ply", {"nanField.ply", "line 12", "property 'T'", "infinite"});
+    // Binary STL: a float NaN from its bits.
+    std::string bin(80, ' ');
+    bin += std::string("\x01\x00\x00\x00", 4);
+    const float values[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, std::nanf("")};
+    bin.append(reinterpret_cast<const char*>(values), sizeof values);
+    bin += std::string(2, '\0');
+    writeText(dir + "nanBinary.stl", bin);
+    expectFailureMentions(dir + "nanBinary.stl", {"nanBinary.stl", "byte offset 128", "NaN"});
+    // A field that is NaN on part of the cells is refused; the all-NaN padding of a
+    // line-only field is not (it is dropped, as the round trip test shows).
+    TriangleMesh mesh = sampleMesh();
+    mesh.pointData["p"].values[3] = std::nan("");
+    const std::string vtp = dir + "nanPoint.vtp";
+    writeMesh(mesh, vtp);
+    expectFailureMentions(vtp, {"nanPoint.vtp", "point data array 'p' tuple 3", "NaN"});
+}
+
+TEST(MeshIO, FacesThatRepeatAPointAreRefused) {
+    const std::string dir = tempDir();
+    writeText(dir + "repeat.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 1\n");
+    expectFailureMentions(dir + "repeat.off", {"repeat.off", "line 7", "face 0 uses point 1 twice (corners 2 and 4)"});
+    writeText(dir + "repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -2\n");
+    expectFailureMentions(dir + "repeat.obj", {"repeat.obj", "line 4", "uses point 1 twice"});
+    writeText(dir + "segment.obj", "v 0 0 0\nv 1 0 0\nl 1 2 2\n");
+    expectFailureMentions(dir + "segment.obj", {"segment.obj", "line 3", "starts and ends at point 1"});
+    writeText(dir + "repeat.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                  "0 0 0\n1 0 0\n0 1 0\n3 0 0 2\n");
+    expectFailureMentions(dir + "repeat.ply", {"repeat.ply", "line 13", "face 0 uses point 0 twice"});
+    writeText(dir + "flat.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 0 0\n"
+                                "endloop\nendfacet\nendsolid x\n");
+    expectFailureMentions(dir + "flat.stl", {"flat.stl", "facet 0 uses point 1 twice", "identical corners"});
+    // The same polygon without the repeat reads (negative control of the check).
+    writeText(dir + "fine.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+    EXPECT_EQ(readMesh(dir + "fine.off").triangles.size(), 2u);
+}
+
+TEST(MeshIO, VtpCountsAreCheckedBeforeVtkAllocates) {
+    const std::string dir = tempDir();
+    const std::string head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\"><PolyData>\n";
+    const std::string body = "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0"
+                             "</DataArray></Points>\n<Polys><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2"
+                             "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>\n"
+                             "</Piece></PolyData></VTKFile>\n";
+    writeText(dir + "huge.vtp", head + "<Piece NumberOfPoints=\"1000000000000\" NumberOfPolys=\"1\">\n" + body);
+    expectFailureMentions(dir + "huge.vtp", {"huge.vtp", "NumberOfPoints='1000000000000' claims more than the file's"});
+    writeText(dir + "manyPolys.vtp", head + "<Piece NumberOfPoints=\"3\" NumberOfPolys='99999999999'>\n" + body);
+    expectFailureMentions(dir + "manyPolys.vtp", {"manyPolys.vtp", "NumberOfPolys='99999999999'"});
+    writeText(dir + "float.vtp", head + "<Piece NumberOfPoints=\"3.5\" NumberOfPolys=\"1\">\n" + body);
+    expectFailureMentions(dir + "float.vtp", {"float.vtp", "NumberOfPoints='3.5' is not a count"});
+    writeText(dir + "fine.vtp", head + "<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n" + body);
+    EXPECT_EQ(readMesh(dir + "fine.vtp").triangles.size(), 1u);
+    // A compressed file that really holds many points is not refused by the bound.
+    TriangleMesh big;
+    for (int i = 0; i < 20000; ++i) big.points.push_back(Vec3(0, 0, 0) + Vec3(i % 2, 0, 0));
+    big.triangles = {{0, 1, 2}};
+    big.points[2] = Vec3(0, 1, 0);
+    writeMesh(big, dir + "compressed.vtp");
+    EXPECT_EQ(readMesh(dir + "compressed.vtp").points.size(), 20000u);
+}
+
+TEST(MeshIO, FoldersAndMissingFilesGiveTheSystemsReason) {
+    const std::string dir = tempDir();
+    std::filesystem::create_directories(dir + "folder.ply");
+    expectFailureMentions(dir + "folder.ply", {"folder.ply", "is a folder, not a file"});
+    expectFailureMentions(dir + "nothing.off", {"nothing.off", "No such file or directory"});
+    EXPECT_THROW(writeMesh(sampleMesh(), dir + "folder.ply"), MeshIOError);
+    EXPECT_TRUE(std::filesystem::is_directory(dir + "folder.ply"));
+}
