@@ -3,6 +3,7 @@
 #include "crevasse/surface/topology.hpp"
 #include "crevasse/tracking/crackTracker.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <new>
@@ -36,7 +37,8 @@ on PREVIOUS. Errors: "Error: <file>: <what>" on stderr, exit code 1.
 double number(const std::string& option, const std::string& text) {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(v >= 0)) usageError(option + ": '" + text + "' is not a number >= 0");
+    if (text.empty() || *end != '\0' || !(v >= 0) || !std::isfinite(v))
+        usageError(option + ": '" + text + "' is not a finite number >= 0");
     return v;
 }
 

@@ -6,6 +6,7 @@
 #include "crevasse/surface/io.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -88,7 +89,8 @@ Options parseArguments(int argc, char** argv) {
             const std::string v = value();
             char* end = nullptr;
             o.openWidth = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end != '\0' || !(o.openWidth >= 0.0)) usageError("-openWidth: '" + v + "' is not a width >= 0");
+            if (v.empty() || *end != '\0' || !(o.openWidth >= 0.0) || !std::isfinite(o.openWidth))
+                usageError("-openWidth: '" + v + "' is not a finite width >= 0");
             o.widthGiven = true;
         } else if (a == "-cracks") {
             o.loadCracks = value();
