@@ -202,14 +202,29 @@ void writeFilesTogether(const std::vector<PendingFile>& files) {
     }
     // Every temporary is complete: name and rename them with SIGINT/SIGTERM held back.
     SignalsHeld held;
-    for (Temporary& t : temporaries) {
+    for (std::size_t i = 0; i < temporaries.size(); ++i) {
+        Temporary& t = temporaries[i];
         if (t.named.empty()) {
             const std::string name = temporaryName(t.target);
             ::unlink(name.c_str());
             t.slot = registerNamed(name);
             const std::string fdPath = "/proc/self/fd/" + std::to_string(t.fd);
-            if (::linkat(AT_FDCWD, fdPath.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) != 0)
-                failWriting(temporaries, t.target, "cannot give the written file its name: " + reason());
+            if (::linkat(AT_FDCWD, fdPath.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+                // No /proc to name the unnamed file by: write the bytes once more, to a named one.
+                const int fd = ::open(name.c_str(), O_CREAT | O_TRUNC | O_WRONLY | O_CLOEXEC, 0666);
+                if (fd < 0) failWriting(temporaries, t.target, "cannot give the written file its name: " + reason());
+                ::close(t.fd);
+                t.fd = fd;
+                t.named = name;
+                const std::string& bytes = files[i].bytes;
+                for (std::size_t done = 0; done < bytes.size();) {
+                    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+                    if (n < 0 && errno == EINTR) continue;
+                    if (n <= 0) failWriting(temporaries, t.target, "write failed: " + reason());
+                    done += std::size_t(n);
+                }
+                if (::fsync(fd) != 0 && errno != EINVAL) failWriting(temporaries, t.target, "write failed: " + reason());
+            }
             t.named = name;
         }
         if (::rename(t.named.c_str(), t.target.c_str()) != 0)
