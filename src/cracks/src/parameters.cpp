@@ -47,6 +47,8 @@ void validate(const CrackParameters& p) {
             "splitsPerIteration must lie in [1, " + std::to_string(kMaxSplitsPerIteration) + "]");
     require(p.relaxationSteps >= 0 && p.relaxationSteps <= kMaxRelaxationSteps,
             "relaxationSteps must lie in [0, " + std::to_string(kMaxRelaxationSteps) + "]");
+    require(static_cast<long long>(p.iterations) * p.relaxationSteps <= kMaxRelaxationStepsInAll,
+            "iterations x relaxationSteps must be at most " + std::to_string(kMaxRelaxationStepsInAll));
     require(p.relaxationRate >= 0.0 && std::isfinite(p.relaxationRate), "relaxationRate must be >= 0");
     require(p.propagation >= 0.0 && p.propagation <= 1.0, "propagation (alpha) must lie in [0, 1]");
     require(p.snapAngleDeg >= 0.0 && p.snapAngleDeg < 60.0, "snapAngle must lie in [0, 60) degrees");
@@ -76,6 +78,11 @@ CrackParameters readParameters(const Dictionary& dict) {
     p.iterations = boundedCount("iterations", p.iterations, 0, kMaxIterations);
     p.splitsPerIteration = boundedCount("splitsPerIteration", p.splitsPerIteration, 1, kMaxSplitsPerIteration);
     p.relaxationSteps = boundedCount("relaxationSteps", p.relaxationSteps, 0, kMaxRelaxationSteps);
+    if (static_cast<long long>(p.iterations) * p.relaxationSteps > kMaxRelaxationStepsInAll)
+        dict.fail(dict.found("relaxationSteps") ? "relaxationSteps" : "iterations",
+                  "iterations x relaxationSteps = " + std::to_string(p.iterations) + " x " +
+                      std::to_string(p.relaxationSteps) + " is more than " + std::to_string(kMaxRelaxationStepsInAll) +
+                      " relaxation steps in all");
     p.relaxationRate = dict.getScalar("relaxationRate", p.relaxationRate);
     p.propagation = dict.getScalar("propagation", p.propagation);
     p.snapAngleDeg = dict.getScalar("snapAngle", p.snapAngleDeg);

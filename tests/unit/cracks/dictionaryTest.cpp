@@ -114,7 +114,11 @@ TEST(CrackDictionary, CountsHaveUpperBounds) {
     EXPECT_EQ(errorOf("relaxationSteps 10001;"),
               "crackDict: line 1: keyword 'relaxationSteps': 10001 is out of range [0, 10000]");
     EXPECT_EQ(errorOf("iterations -1;"), "crackDict: line 1: keyword 'iterations': -1 is out of range [0, 100000]");
-    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 100000; relaxationSteps 10000;", "d")));
+    EXPECT_EQ(errorOf("iterations 100000;\nrelaxationSteps 10000;"),
+              "crackDict: line 2: keyword 'relaxationSteps': iterations x relaxationSteps = 100000 x 10000 is more "
+              "than 10000000 relaxation steps in all");
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 100000; relaxationSteps 100;", "d")));
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 1000; relaxationSteps 10000;", "d")));
     CrackParameters p;
     p.iterations = 100001;
     EXPECT_THROW(validate(p), std::invalid_argument);

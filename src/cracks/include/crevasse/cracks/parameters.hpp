@@ -15,7 +15,7 @@
 //     iterations          150;    // N_T   (0 ... 100000; the run stops early once an
 //                                 //        iteration changes nothing: no split, same stress)
 //     splitsPerIteration  6;      // eta   (1 ... 1000000)
-//     relaxationSteps     3;      // R     (0 ... 10000)
+//     relaxationSteps     3;      // R     (0 ... 10000; N_T x R at most 10000000)
 //     relaxationRate      0.005;  // dt    (>= 0; explicit steps: diverge above ~0.15)
 //     propagation         0.95;   // alpha in [0, 1]
 //     snapAngle           15;     // degrees: use an existing edge closer than this
@@ -43,6 +43,7 @@ namespace crevasse::cracks {
 constexpr int kMaxIterations = 100000;
 constexpr int kMaxSplitsPerIteration = 1000000;
 constexpr int kMaxRelaxationSteps = 10000;
+constexpr long long kMaxRelaxationStepsInAll = 10000000;  // iterations x relaxationSteps
 
 struct StressSource {
     enum class Type { isotropic, directional, field } type = Type::isotropic;
