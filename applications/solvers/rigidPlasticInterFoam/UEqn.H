@@ -22,10 +22,8 @@ fvOptions.constrain(UEqn);
 if (pimple.momentumPredictor())
 {
     // Face forces: surface tension, buoyancy and the pressure gradient
-    solve
+    const volVectorField faceForces
     (
-        UEqn
-     ==
         fvc::reconstruct
         (
             (
@@ -36,5 +34,20 @@ if (pimple.momentumPredictor())
         )
     );
 
+    solve(UEqn == faceForces);
+
     fvOptions.correct(U);
+
+    // Coulomb friction of coulombFriction walls: a boundary force on the
+    // wall cells from the slip just predicted, then the predictor again
+    if (coulombFrictionFvPatchVectorField::addWallForce(UEqn, U))
+    {
+        solve(UEqn == faceForces);
+
+        fvOptions.correct(U);
+    }
+}
+else
+{
+    coulombFrictionFvPatchVectorField::addWallForce(UEqn, U);
 }

@@ -40,6 +40,7 @@ Description
 #include "fvOptions.H"
 #include "fvcSmooth.H"
 #include "rigidPlasticRheology.H"
+#include "coulombFrictionFvPatchVectorField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -843,9 +843,33 @@ void Foam::rigidRegions::correct
     label nRegions = 0;
     const labelList cellBody(findBodies(nBodies, cellRegion, nRegions));
 
+    // The bodies' momentum without the wall friction the momentum equation
+    // gave their wall cells (coulombFriction::addWallForce): a body gets
+    // its Coulomb friction as a whole, per contact face (solveBodies), so
+    // that it sticks as a whole where its friction can hold it
+    volVectorField Ufree("Ufree", U);
+    forAll(Ufree.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if (isA<coulombFrictionFvPatchVectorField>(Up))
+        {
+            const vectorField& du =
+                refCast<const coulombFrictionFvPatchVectorField>(Up)
+               .velocityChange();
+            const labelUList& faceCells = Up.patch().faceCells();
+            forAll(faceCells, i)
+            {
+                if (cellBody[faceCells[i]] >= 0)
+                {
+                    Ufree[faceCells[i]] -= du[i];
+                }
+            }
+        }
+    }
+
     bodies_.setSize(nBodies);
     bodies_ = body();
-    sumBodies(cellBody, U, rho, p);
+    sumBodies(cellBody, Ufree, rho, p);
     solveBodies();
     project(cellBody, cellRegion, nRegions, U, phi);
 

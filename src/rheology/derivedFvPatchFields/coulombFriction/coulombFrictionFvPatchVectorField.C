@@ -1,6 +1,7 @@
 #include "coulombFrictionFvPatchVectorField.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
+#include "fvMatrices.H"
 #include "rheologyParameters.H"
 
 Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
@@ -9,10 +10,11 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    fixedValueFvPatchVectorField(p, iF, Zero),
+    slipFvPatchVectorField(p, iF),
     frictionCoefficient_(0),
     pName_("p"),
-    rhoName_("rho")
+    force_(p.size(), Zero),
+    velocityChange_(p.size(), Zero)
 {}
 
 
@@ -23,7 +25,7 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const dictionary& dict
 )
 :
-    fixedValueFvPatchVectorField(p, iF, dict, false),
+    slipFvPatchVectorField(p, iF, dict),
     frictionCoefficient_
     (
         rheologyParameters::read
@@ -32,17 +34,9 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
         )
     ),
     pName_(dict.getOrDefault<word>("p", "p")),
-    rhoName_(dict.getOrDefault<word>("rho", "rho"))
-{
-    if (dict.found("value"))
-    {
-        fvPatchVectorField::operator=(vectorField("value", dict, p.size()));
-    }
-    else
-    {
-        fvPatchVectorField::operator=(vector::zero);
-    }
-}
+    force_(p.size(), Zero),
+    velocityChange_(p.size(), Zero)
+{}
 
 
 Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
@@ -53,10 +47,11 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const fvPatchFieldMapper& mapper
 )
 :
-    fixedValueFvPatchVectorField(ptf, p, iF, mapper),
+    slipFvPatchVectorField(ptf, p, iF, mapper),
     frictionCoefficient_(ptf.frictionCoefficient_),
     pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_)
+    force_(p.size(), Zero),
+    velocityChange_(p.size(), Zero)
 {}
 
 
@@ -65,10 +60,11 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const coulombFrictionFvPatchVectorField& ptf
 )
 :
-    fixedValueFvPatchVectorField(ptf),
+    slipFvPatchVectorField(ptf),
     frictionCoefficient_(ptf.frictionCoefficient_),
     pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_)
+    force_(ptf.force_),
+    velocityChange_(ptf.velocityChange_)
 {}
 
 
@@ -78,72 +74,79 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    fixedValueFvPatchVectorField(ptf, iF),
+    slipFvPatchVectorField(ptf, iF),
     frictionCoefficient_(ptf.frictionCoefficient_),
     pName_(ptf.pName_),
-    rhoName_(ptf.rhoName_)
+    force_(ptf.force_),
+    velocityChange_(ptf.velocityChange_)
 {}
 
 
-void Foam::coulombFrictionFvPatchVectorField::updateCoeffs()
+bool Foam::coulombFrictionFvPatchVectorField::addWallForce
+(
+    fvVectorMatrix& UEqn,
+    volVectorField& U
+)
 {
-    if (updated())
-    {
-        return;
-    }
-
-    const vectorField n(patch().nf());
-    const vectorField Uc(patchInternalField());
-    const vectorField Ut(Uc - n*(n & Uc));
-
-    const fvMesh& mesh = patch().boundaryMesh().mesh();
-    const scalar deltaT = mesh.time().deltaTValue();
-
-    // Before the pressure exists (first evaluation) the wall holds
-    scalarField pw(patch().size(), Zero);
-    if (db().foundObject<volScalarField>(pName_))
-    {
-        pw = patch().lookupPatchField<volScalarField, scalar>(pName_);
-    }
-    scalarField rhow(patch().size(), 1.0);
-    if (db().foundObject<volScalarField>(rhoName_))
-    {
-        rhow = patch().lookupPatchField<volScalarField, scalar>(rhoName_);
-    }
-
+    const fvMesh& mesh = U.mesh();
     const scalarField& V = mesh.V();
-    const labelUList& faceCells = patch().faceCells();
-    const scalarField magSf(patch().magSf());
+    // The diagonal of the momentum equation per volume: a force F on a cell
+    // changes its velocity in the pressure correction by F/(A V)
+    const scalarField A(UEqn.A()().primitiveField());
+    vectorField& source = UEqn.source();
 
-    vectorField Uw(patch().size(), Zero);
-    forAll(Uw, facei)
+    bool found = false;
+    volVectorField::Boundary& Ubf = U.boundaryFieldRef();
+    forAll(Ubf, patchi)
     {
-        const scalar magUt = mag(Ut[facei]);
-        if (magUt < VSMALL)
+        if (!isA<coulombFrictionFvPatchVectorField>(Ubf[patchi]))
         {
             continue;
         }
-        const scalar cellMassPerArea =
-            rhow[facei]*V[faceCells[facei]]/magSf[facei];
-        const scalar dv =
-            frictionCoefficient_*max(pw[facei], scalar(0))*deltaT
-           /max(cellMassPerArea, VSMALL);
-        Uw[facei] = Ut[facei]*max(scalar(0), 1 - dv/magUt);
+        found = true;
+        coulombFrictionFvPatchVectorField& Up =
+            refCast<coulombFrictionFvPatchVectorField>(Ubf[patchi]);
+        const fvPatch& patch = Up.patch();
+
+        const scalarField& pw =
+            patch.lookupPatchField<volScalarField, scalar>(Up.pName_);
+        const vectorField n(patch.nf());
+        const scalarField magSf(patch.magSf());
+        const labelUList& faceCells = patch.faceCells();
+
+        forAll(faceCells, facei)
+        {
+            const label celli = faceCells[facei];
+            const vector Uc(U[celli]);
+            const vector ut(Uc - n[facei]*(n[facei] & Uc));
+            const scalar slip = mag(ut);
+
+            vector F(Zero);
+            vector du(Zero);
+            if (slip > VSMALL)
+            {
+                // Coulomb: mu_w p opposing the slip, at most what stops it
+                const scalar stopForce = A[celli]*V[celli]*slip;
+                const scalar coulombForce =
+                    Up.frictionCoefficient_*max(pw[facei], scalar(0))
+                   *magSf[facei];
+                F = -min(coulombForce, stopForce)*ut/slip;
+                du = F/(A[celli]*V[celli]);
+            }
+            source[celli] += F;
+            Up.force_[facei] = F;
+            Up.velocityChange_[facei] = du;
+        }
     }
-
-    operator==(Uw);
-
-    fixedValueFvPatchVectorField::updateCoeffs();
+    return found;
 }
 
 
 void Foam::coulombFrictionFvPatchVectorField::write(Ostream& os) const
 {
-    fvPatchVectorField::write(os);
+    slipFvPatchVectorField::write(os);
     os.writeEntry("frictionCoefficient", frictionCoefficient_);
     os.writeEntryIfDifferent<word>("p", "p", pName_);
-    os.writeEntryIfDifferent<word>("rho", "rho", rhoName_);
-    writeEntry("value", os);
 }
 
 

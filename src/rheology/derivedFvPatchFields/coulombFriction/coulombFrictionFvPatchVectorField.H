@@ -8,27 +8,34 @@ Group
     grpWallBoundaryConditions
 
 Description
-    Coulomb friction of a granular material against a solid wall, for U.
+    Coulomb friction against a solid wall, for U, as a wall traction on any
+    material (rigid, elastic, viscous, frictional).
 
-    No flow through the wall; the tangential velocity of the wall-adjacent
-    cell is reduced by the impulse of the friction stress mu_w max(p, 0)
-    over one time step, acting on the mass of the cell per unit wall area
-    (rho V/|S_f|):
+    For the velocity the wall is a slip wall: no flow through it and no
+    tangential velocity gradient, so neither the viscous stress nor the
+    elastic strain sees a jump to a wall velocity. The friction enters the
+    momentum equation as a boundary force on the wall cells
+    (addWallForce, called by the solver after the momentum predictor): on
+    each face a shear stress mu_w max(p, 0) opposing the slip velocity u_s the
+    predictor gives the wall cell,
 
-        dv = mu_w max(p, 0) dt |S_f|/(rho V)
-        u_wall = u_t max(0, 1 - dv/|u_t|)
+        F_f = -min(mu_w max(p_f, 0) |S_f|, A V |u_s|) u_s/|u_s|
 
-    so the material sticks (u_wall = 0) while the friction can hold it and
-    slides with a reduced velocity otherwise. mu_w = 0 is a slip wall.
-    Rigid bodies touching such a wall slide with the same friction (see
-    rigidRegions).
+    with A V the diagonal of the momentum matrix in the wall cell: the
+    second bound is the force that stops the cell's slip within the step,
+    so the friction never reverses the slip and the material sticks while
+    mu_w p can hold it. The predictor is then solved again with the force.
+    With 'momentumPredictor no' the slip is that of the last iterate.
+
+    Rigid bodies get the same friction per contact face in rigidRegions
+    (the body's momentum without these forces, then the body's Coulomb
+    friction), so that a body sticks as a whole. mu_w = 0 is a slip wall.
 
 Usage
     \table
         Property     | Description                    | Required | Default
         frictionCoefficient | mu_w [-], >= 0          | yes      |
         p            | pressure field                 | no       | p
-        rho          | density field                  | no       | rho
     \endtable
 
     \verbatim
@@ -36,7 +43,6 @@ Usage
     {
         type                coulombFriction;
         frictionCoefficient 0.5;
-        value               uniform (0 0 0);
     }
     \endverbatim
 
@@ -48,20 +54,29 @@ SourceFiles
 #ifndef coulombFrictionFvPatchVectorField_H
 #define coulombFrictionFvPatchVectorField_H
 
-#include "fixedValueFvPatchFields.H"
+#include "slipFvPatchFields.H"
+#include "fvMatricesFwd.H"
+#include "volFieldsFwd.H"
 
 namespace Foam
 {
 
 class coulombFrictionFvPatchVectorField
 :
-    public fixedValueFvPatchVectorField
+    public slipFvPatchVectorField
 {
     // Private data
 
         scalar frictionCoefficient_;
         word pName_;
-        word rhoName_;
+
+        //- The friction force of the last addWallForce on each face [N]
+        vectorField force_;
+
+        //- The velocity change it gives the face's cell in the pressure
+        //  correction, F/(A V) [m/s]
+        vectorField velocityChange_;
+
 
 public:
 
@@ -125,7 +140,16 @@ public:
 
         scalar frictionCoefficient() const { return frictionCoefficient_; }
 
-        virtual void updateCoeffs();
+        const word& pressureName() const { return pName_; }
+
+        const vectorField& force() const { return force_; }
+
+        const vectorField& velocityChange() const { return velocityChange_; }
+
+        //- Add the friction force of every coulombFriction patch of U to
+        //  the source of UEqn, from the present slip of the wall cells;
+        //  true if U has such a patch
+        static bool addWallForce(fvVectorMatrix& UEqn, volVectorField& U);
 
         virtual void write(Ostream&) const;
 };
