@@ -19,6 +19,8 @@ UEqn.relax();
 
 fvOptions.constrain(UEqn);
 
+const bool wallFriction = coulombFrictionFvPatchVectorField::found(U);
+
 if (pimple.momentumPredictor())
 {
     // Face forces: surface tension, buoyancy and the pressure gradient
@@ -40,14 +42,22 @@ if (pimple.momentumPredictor())
 
     // Coulomb friction of coulombFriction walls: a boundary force on the
     // wall cells from the slip just predicted, then the predictor again
-    if (coulombFrictionFvPatchVectorField::addWallForce(UEqn, U))
+    if (wallFriction)
     {
+        coulombFrictionFvPatchVectorField::addWallForce
+        (
+            UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff())
+        );
+
         solve(UEqn == faceForces);
 
         fvOptions.correct(U);
     }
 }
-else
+else if (wallFriction)
 {
-    coulombFrictionFvPatchVectorField::addWallForce(UEqn, U);
+    coulombFrictionFvPatchVectorField::addWallForce
+    (
+        UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff())
+    );
 }

@@ -264,6 +264,30 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
 }
 
 
+Foam::tmp<Foam::volSymmTensorField> Foam::rigidPlasticRheology::wallStress
+(
+    const volVectorField& U,
+    const volScalarField& muEff
+) const
+{
+    tmp<volSymmTensorField> ttau(2*muEff*symm(fvc::grad(U)));
+    if (elasticity_->active())
+    {
+        ttau.ref() += elasticity_->stress();
+    }
+    if (friction_->active())
+    {
+        ttau.ref() += friction_->stress
+        (
+            U,
+            mesh_.lookupObject<volScalarField>("rho"),
+            mesh_.lookupObject<volScalarField>("p")
+        );
+    }
+    return ttau;
+}
+
+
 void Foam::rigidPlasticRheology::solveTemperature
 (
     const surfaceScalarField& alphaPhi

@@ -225,6 +225,17 @@ public:
             //  UEqn -= divStress(U). Only call when active().
             tmp<fvVectorMatrix> divStress(volVectorField& U) const;
 
+            //- The extra (deviatoric) stress of the material, whose normal
+            //  part adds to p in the normal load of a coulombFriction wall:
+            //  2 muEff D (muEff: rho nuEff of the momentum equation) plus
+            //  the elastic stress and the internal friction stress of the
+            //  models that are on
+            tmp<volSymmTensorField> wallStress
+            (
+                const volVectorField& U,
+                const volScalarField& muEff
+            ) const;
+
             //- After the PIMPLE loop, before correct(): one step of the
             //  energy equation with the dense phase's flux of the step
             //  (the solver's MULES flux), then the parameters from the new

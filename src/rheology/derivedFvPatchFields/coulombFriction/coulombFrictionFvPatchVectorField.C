@@ -82,10 +82,24 @@ Foam::coulombFrictionFvPatchVectorField::coulombFrictionFvPatchVectorField
 {}
 
 
-bool Foam::coulombFrictionFvPatchVectorField::addWallForce
+bool Foam::coulombFrictionFvPatchVectorField::found(const volVectorField& U)
+{
+    for (const fvPatchVectorField& Up : U.boundaryField())
+    {
+        if (isA<coulombFrictionFvPatchVectorField>(Up))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::coulombFrictionFvPatchVectorField::addWallForce
 (
     fvVectorMatrix& UEqn,
-    volVectorField& U
+    volVectorField& U,
+    const volSymmTensorField& tau
 )
 {
     const fvMesh& mesh = U.mesh();
@@ -95,7 +109,6 @@ bool Foam::coulombFrictionFvPatchVectorField::addWallForce
     const scalarField A(UEqn.A()().primitiveField());
     vectorField& source = UEqn.source();
 
-    bool found = false;
     volVectorField::Boundary& Ubf = U.boundaryFieldRef();
     forAll(Ubf, patchi)
     {
@@ -103,7 +116,6 @@ bool Foam::coulombFrictionFvPatchVectorField::addWallForce
         {
             continue;
         }
-        found = true;
         coulombFrictionFvPatchVectorField& Up =
             refCast<coulombFrictionFvPatchVectorField>(Ubf[patchi]);
         const fvPatch& patch = Up.patch();
@@ -127,8 +139,10 @@ bool Foam::coulombFrictionFvPatchVectorField::addWallForce
             {
                 // Coulomb: mu_w p opposing the slip, at most what stops it
                 const scalar stopForce = A[celli]*V[celli]*slip;
+                const scalar normalLoad =
+                    pw[facei] - (n[facei] & tau[celli] & n[facei]);
                 const scalar coulombForce =
-                    Up.frictionCoefficient_*max(pw[facei], scalar(0))
+                    Up.frictionCoefficient_*max(normalLoad, scalar(0))
                    *magSf[facei];
                 F = -min(coulombForce, stopForce)*ut/slip;
                 du = F/(A[celli]*V[celli]);
@@ -137,8 +151,8 @@ bool Foam::coulombFrictionFvPatchVectorField::addWallForce
             Up.force_[facei] = F;
             Up.velocityChange_[facei] = du;
         }
+        if (debug) { Info<< "coulombFriction total " << gSum(Up.force_) << endl; }
     }
-    return found;
 }
 
 

@@ -16,10 +16,12 @@ Description
     elastic strain sees a jump to a wall velocity. The friction enters the
     momentum equation as a boundary force on the wall cells
     (addWallForce, called by the solver after the momentum predictor): on
-    each face a shear stress mu_w max(p, 0) opposing the slip velocity u_s the
-    predictor gives the wall cell,
+    each face a shear stress mu_w N opposing the slip velocity u_s the
+    predictor gives the wall cell, N = max(p_f - n.tau_c.n, 0) the normal
+    load of the material (p and the normal part of its extra stress tau:
+    viscous, elastic, internal friction, in the wall cell),
 
-        F_f = -min(mu_w max(p_f, 0) |S_f|, A V |u_s|) u_s/|u_s|
+        F_f = -min(mu_w N |S_f|, A V |u_s|) u_s/|u_s|
 
     with A V the diagonal of the momentum matrix in the wall cell: the
     second bound is the force that stops the cell's slip within the step,
@@ -146,10 +148,18 @@ public:
 
         const vectorField& velocityChange() const { return velocityChange_; }
 
+        //- Whether U has a coulombFriction patch
+        static bool found(const volVectorField& U);
+
         //- Add the friction force of every coulombFriction patch of U to
         //  the source of UEqn, from the present slip of the wall cells;
-        //  true if U has such a patch
-        static bool addWallForce(fvVectorMatrix& UEqn, volVectorField& U);
+        //  tau: the extra stress of the material (normal load p - n.tau.n)
+        static void addWallForce
+        (
+            fvVectorMatrix& UEqn,
+            volVectorField& U,
+            const volSymmTensorField& tau
+        );
 
         virtual void write(Ostream&) const;
 };
