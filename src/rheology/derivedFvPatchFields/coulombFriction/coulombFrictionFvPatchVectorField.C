@@ -137,7 +137,7 @@ void Foam::coulombFrictionFvPatchVectorField::addWallForce
             vector du(Zero);
             if (slip > VSMALL)
             {
-                // Coulomb: mu_w p opposing the slip, at most what stops it
+                // Coulomb: mu_w N opposing the slip, at most what stops it
                 const scalar stopForce = A[celli]*V[celli]*slip;
                 const scalar normalLoad =
                     pw[facei] - (n[facei] & tau[celli] & n[facei]);
@@ -151,7 +151,6 @@ void Foam::coulombFrictionFvPatchVectorField::addWallForce
             Up.force_[facei] = F;
             Up.velocityChange_[facei] = du;
         }
-        if (debug) { Info<< "coulombFriction total " << gSum(Up.force_) << endl; }
     }
 }
 
