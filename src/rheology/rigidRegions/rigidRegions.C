@@ -453,7 +453,13 @@ void Foam::rigidRegions::sumBodies
     }
 
     // Angular momentum and inertia about the centre, wall contacts: local
-    // sums, reduced below
+    // sums, reduced below. Each cell is a cube of side dx, not a point: its
+    // own inertia m dx^2/6 per axis, and its own spin (half the curl of U,
+    // which a rigid rotation w gives exactly: w) in the angular momentum, so
+    // that no body is singular (one cell, one row of cells) and the
+    // projection keeps the angular momentum of the cubes
+    const scalarField dx(cellSize(mesh_));
+    const volVectorField spin(0.5*fvc::curl(U));
     List<body> local(bodies_.size());
     forAll(cellBody, celli)
     {
@@ -461,9 +467,13 @@ void Foam::rigidRegions::sumBodies
         if (bi >= 0)
         {
             const scalar m = rho[celli]*V[celli];
+            const scalar cellInertia = m*sqr(dx[celli])/6;
             const vector r(C[celli] - bodies_[bi].centre);
-            local[bi].angularMomentum += m*(r ^ U[celli]);
-            local[bi].inertia += m*(magSqr(r)*symmTensor::I - sqr(r));
+            local[bi].angularMomentum +=
+                m*(r ^ U[celli]) + cellInertia*spin[celli];
+            local[bi].inertia +=
+                m*(magSqr(r)*symmTensor::I - sqr(r))
+              + cellInertia*symmTensor::I;
         }
     }
 
@@ -549,7 +559,17 @@ void Foam::rigidRegions::solveBodies()
         }
         else
         {
-            b.omega = solveAngular(b.inertia, b.angularMomentum);
+            // The cells' own inertia makes I positive definite; the
+            // eigen-decomposition only where it is still ill-conditioned
+            const scalar trI = tr(b.inertia);
+            if (det(b.inertia) > 1e-9*pow3(trI/3))
+            {
+                b.omega = inv(b.inertia) & b.angularMomentum;
+            }
+            else
+            {
+                b.omega = solveAngular(b.inertia, b.angularMomentum);
+            }
         }
 
         if (b.stickFaces > 0)
