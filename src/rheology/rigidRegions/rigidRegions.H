@@ -16,12 +16,16 @@ Description
     2. rigid cells joined through faces form bodies R_i: OpenFOAM's
        regionSplit, global across processors;
     3. each body gets the velocity v + w x r that has its linear and angular
-       momentum (eqs 2.33-2.36): M v = sum rho u V, I w = sum r x rho u V,
-       I = sum rho V (|r|^2 Id - r r^T) about the centre of mass; in a 2D
-       case w is about the empty direction only. Where I is singular (a
-       body of one cell, a line of cells) w is the least-squares solution
-       on the non-singular directions (pseudo-inverse), so the projection
-       conserves the momentum of every body.
+       momentum (eqs 2.33-2.36), each cell a cube of side dx with its own
+       inertia m dx^2/6 and spin s = curl(U)/2: M v = sum m u,
+       I w = sum (r x m u + m dx^2/6 s),
+       I = sum (m (|r|^2 Id - r r^T) + m dx^2/6 Id) about the centre of
+       mass, so I is never singular; in a 2D case w is about the empty
+       direction only.
+
+    The momentum of a body is taken without the Coulomb forces the
+    momentum equation gave its wall cells (coulombFriction::addWallForce):
+    the body gets its Coulomb friction as a whole, below.
 
     Bodies and walls (faces of 'wall' patches next to a body's cells):
     - a body touching a wall whose velocity condition holds the material
