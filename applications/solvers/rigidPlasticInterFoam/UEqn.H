@@ -46,7 +46,8 @@ if (pimple.momentumPredictor())
     {
         coulombFrictionFvPatchVectorField::addWallForce
         (
-            UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff())
+            UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff()),
+            rheology.elasticWallStress()
         );
 
         solve(UEqn == faceForces);
@@ -58,6 +59,7 @@ else if (wallFriction)
 {
     coulombFrictionFvPatchVectorField::addWallForce
     (
-        UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff())
+        UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff()),
+        rheology.elasticWallStress()
     );
 }

@@ -288,6 +288,25 @@ Foam::tmp<Foam::volSymmTensorField> Foam::rigidPlasticRheology::wallStress
 }
 
 
+Foam::tmp<Foam::volSymmTensorField>
+Foam::rigidPlasticRheology::elasticWallStress() const
+{
+    if (elasticity_->active())
+    {
+        return elasticity_->stress();
+    }
+    return tmp<volSymmTensorField>
+    (
+        new volSymmTensorField
+        (
+            IOobject("elasticWallStress", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedSymmTensor(dimPressure, Zero)
+        )
+    );
+}
+
+
 void Foam::rigidPlasticRheology::solveTemperature
 (
     const surfaceScalarField& alphaPhi

@@ -236,6 +236,10 @@ public:
                 const volScalarField& muEff
             ) const;
 
+            //- The elastic stress alpha k_em E (zero with elasticity off),
+            //  whose traction the momentum equation applies at wall faces
+            tmp<volSymmTensorField> elasticWallStress() const;
+
             //- After the PIMPLE loop, before correct(): one step of the
             //  energy equation with the dense phase's flux of the step
             //  (the solver's MULES flux), then the parameters from the new

@@ -99,7 +99,8 @@ void Foam::coulombFrictionFvPatchVectorField::addWallForce
 (
     fvVectorMatrix& UEqn,
     volVectorField& U,
-    const volSymmTensorField& tau
+    const volSymmTensorField& tau,
+    const volSymmTensorField& wallShearStress
 )
 {
     const fvMesh& mesh = U.mesh();
@@ -124,6 +125,7 @@ void Foam::coulombFrictionFvPatchVectorField::addWallForce
             patch.lookupPatchField<volScalarField, scalar>(Up.pName_);
         const vectorField n(patch.nf());
         const scalarField magSf(patch.magSf());
+        const vectorField& Sf = patch.Sf();
         const labelUList& faceCells = patch.faceCells();
 
         forAll(faceCells, facei)
@@ -147,6 +149,11 @@ void Foam::coulombFrictionFvPatchVectorField::addWallForce
                 F = -min(coulombForce, stopForce)*ut/slip;
                 du = F/(A[celli]*V[celli]);
             }
+            // The wall takes no other shear: cancel the tangential traction
+            // that the explicit stress of the material puts on the wall face
+            const vector t(Sf[facei] & wallShearStress[celli]);
+            source[celli] -= t - n[facei]*(n[facei] & t);
+
             source[celli] += F;
             Up.force_[facei] = F;
             Up.velocityChange_[facei] = du;

@@ -29,6 +29,11 @@ Description
     mu_w p can hold it. The predictor is then solved again with the force.
     With 'momentumPredictor no' the slip is that of the last iterate.
 
+    The elastic stress enters the momentum equation as an explicit face
+    sum that includes the wall faces (elasticStrain::divStress); its
+    tangential part on the faces of this wall is cancelled here, so that the
+    wall takes no shear but the Coulomb friction.
+
     Rigid bodies get the same friction per contact face in rigidRegions
     (the body's momentum without these forces, then the body's Coulomb
     friction), so that a body sticks as a whole. mu_w = 0 is a slip wall.
@@ -153,12 +158,16 @@ public:
 
         //- Add the friction force of every coulombFriction patch of U to
         //  the source of UEqn, from the present slip of the wall cells;
-        //  tau: the extra stress of the material (normal load p - n.tau.n)
+        //  tau: the extra stress of the material (normal load p - n.tau.n);
+        //  wallShearStress: the stress whose face traction the momentum
+        //  equation applies explicitly at wall faces (the elastic stress),
+        //  whose tangential part a coulombFriction wall cancels
         static void addWallForce
         (
             fvVectorMatrix& UEqn,
             volVectorField& U,
-            const volSymmTensorField& tau
+            const volSymmTensorField& tau,
+            const volSymmTensorField& wallShearStress
         );
 
         virtual void write(Ostream&) const;
