@@ -4,6 +4,8 @@
 #include "syncTools.H"
 #include "globalIndex.H"
 #include "wallFvPatch.H"
+#include "symmetryPlaneFvPatch.H"
+#include "symmetryFvPatch.H"
 #include "slipFvPatchFields.H"
 #include "partialSlipFvPatchFields.H"
 #include "coulombFrictionFvPatchVectorField.H"
@@ -480,13 +482,18 @@ void Foam::rigidRegions::sumBodies
     const fvPatchList& patches = mesh_.boundary();
     forAll(patches, patchi)
     {
-        if (!isA<wallFvPatch>(patches[patchi]))
+        // A symmetry plane is a slip constraint for a body, as a slip wall
+        const bool symmetry =
+            isA<symmetryPlaneFvPatch>(patches[patchi])
+         || isA<symmetryFvPatch>(patches[patchi]);
+        if (!isA<wallFvPatch>(patches[patchi]) && !symmetry)
         {
             continue;
         }
         const fvPatchVectorField& Up = U.boundaryField()[patchi];
         const bool slipping =
-            isA<slipFvPatchVectorField>(Up)
+            symmetry
+         || isA<slipFvPatchVectorField>(Up)
          || isA<partialSlipFvPatchVectorField>(Up);
         const coulombFrictionFvPatchVectorField* coulombPtr =
             isA<coulombFrictionFvPatchVectorField>(Up)
@@ -675,7 +682,13 @@ void Foam::rigidRegions::project
             {
                 // Walls keep their own flux (zero): the wall rule took the
                 // motion into the wall out of the body's velocity
-                if (fp.coupled() || !isA<wallFvPatch>(fp))
+                // (and symmetry planes: a slip constraint, section 3 of
+                // docs/sand.md)
+                const bool closed =
+                    isA<wallFvPatch>(fp)
+                 || isA<symmetryPlaneFvPatch>(fp)
+                 || isA<symmetryFvPatch>(fp);
+                if (fp.coupled() || !closed)
                 {
                     phiBf[patchi][i] = rigidFlux(bi, Cfp[i], Sfp[i]);
                 }
