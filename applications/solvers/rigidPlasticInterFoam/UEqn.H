@@ -19,13 +19,13 @@ UEqn.relax();
 
 fvOptions.constrain(UEqn);
 
+const bool wallFriction = coulombFrictionFvPatchVectorField::found(U);
+
 if (pimple.momentumPredictor())
 {
     // Face forces: surface tension, buoyancy and the pressure gradient
-    solve
+    const volVectorField faceForces
     (
-        UEqn
-     ==
         fvc::reconstruct
         (
             (
@@ -36,5 +36,30 @@ if (pimple.momentumPredictor())
         )
     );
 
+    solve(UEqn == faceForces);
+
     fvOptions.correct(U);
+
+    // Coulomb friction of coulombFriction walls: a boundary force on the
+    // wall cells from the slip just predicted, then the predictor again
+    if (wallFriction)
+    {
+        coulombFrictionFvPatchVectorField::addWallForce
+        (
+            UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff()),
+            rheology.elasticWallStress()
+        );
+
+        solve(UEqn == faceForces);
+
+        fvOptions.correct(U);
+    }
+}
+else if (wallFriction)
+{
+    coulombFrictionFvPatchVectorField::addWallForce
+    (
+        UEqn, U, rheology.wallStress(U, rho*turbulence->nuEff()),
+        rheology.elasticWallStress()
+    );
 }

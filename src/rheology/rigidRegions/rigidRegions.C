@@ -4,6 +4,8 @@
 #include "syncTools.H"
 #include "globalIndex.H"
 #include "wallFvPatch.H"
+#include "symmetryPlaneFvPatch.H"
+#include "symmetryFvPatch.H"
 #include "slipFvPatchFields.H"
 #include "partialSlipFvPatchFields.H"
 #include "coulombFrictionFvPatchVectorField.H"
@@ -453,7 +455,13 @@ void Foam::rigidRegions::sumBodies
     }
 
     // Angular momentum and inertia about the centre, wall contacts: local
-    // sums, reduced below
+    // sums, reduced below. Each cell is a cube of side dx, not a point: its
+    // own inertia m dx^2/6 per axis, and its own spin (half the curl of U,
+    // which a rigid rotation w gives exactly: w) in the angular momentum, so
+    // that no body is singular (one cell, one row of cells) and the
+    // projection keeps the angular momentum of the cubes
+    const scalarField dx(cellSize(mesh_));
+    const volVectorField spin(0.5*fvc::curl(U));
     List<body> local(bodies_.size());
     forAll(cellBody, celli)
     {
@@ -461,22 +469,31 @@ void Foam::rigidRegions::sumBodies
         if (bi >= 0)
         {
             const scalar m = rho[celli]*V[celli];
+            const scalar cellInertia = m*sqr(dx[celli])/6;
             const vector r(C[celli] - bodies_[bi].centre);
-            local[bi].angularMomentum += m*(r ^ U[celli]);
-            local[bi].inertia += m*(magSqr(r)*symmTensor::I - sqr(r));
+            local[bi].angularMomentum +=
+                m*(r ^ U[celli]) + cellInertia*spin[celli];
+            local[bi].inertia +=
+                m*(magSqr(r)*symmTensor::I - sqr(r))
+              + cellInertia*symmTensor::I;
         }
     }
 
     const fvPatchList& patches = mesh_.boundary();
     forAll(patches, patchi)
     {
-        if (!isA<wallFvPatch>(patches[patchi]))
+        // A symmetry plane is a slip constraint for a body, as a slip wall
+        const bool symmetry =
+            isA<symmetryPlaneFvPatch>(patches[patchi])
+         || isA<symmetryFvPatch>(patches[patchi]);
+        if (!isA<wallFvPatch>(patches[patchi]) && !symmetry)
         {
             continue;
         }
         const fvPatchVectorField& Up = U.boundaryField()[patchi];
         const bool slipping =
-            isA<slipFvPatchVectorField>(Up)
+            symmetry
+         || isA<slipFvPatchVectorField>(Up)
          || isA<partialSlipFvPatchVectorField>(Up);
         const coulombFrictionFvPatchVectorField* coulombPtr =
             isA<coulombFrictionFvPatchVectorField>(Up)
@@ -549,7 +566,17 @@ void Foam::rigidRegions::solveBodies()
         }
         else
         {
-            b.omega = solveAngular(b.inertia, b.angularMomentum);
+            // The cells' own inertia makes I positive definite; the
+            // eigen-decomposition only where it is still ill-conditioned
+            const scalar trI = tr(b.inertia);
+            if (det(b.inertia) > 1e-9*pow3(trI/3))
+            {
+                b.omega = inv(b.inertia) & b.angularMomentum;
+            }
+            else
+            {
+                b.omega = solveAngular(b.inertia, b.angularMomentum);
+            }
         }
 
         if (b.stickFaces > 0)
@@ -655,7 +682,13 @@ void Foam::rigidRegions::project
             {
                 // Walls keep their own flux (zero): the wall rule took the
                 // motion into the wall out of the body's velocity
-                if (fp.coupled() || !isA<wallFvPatch>(fp))
+                // (and symmetry planes: a slip constraint, section 3 of
+                // docs/sand.md)
+                const bool closed =
+                    isA<wallFvPatch>(fp)
+                 || isA<symmetryPlaneFvPatch>(fp)
+                 || isA<symmetryFvPatch>(fp);
+                if (fp.coupled() || !closed)
                 {
                     phiBf[patchi][i] = rigidFlux(bi, Cfp[i], Sfp[i]);
                 }
@@ -843,9 +876,33 @@ void Foam::rigidRegions::correct
     label nRegions = 0;
     const labelList cellBody(findBodies(nBodies, cellRegion, nRegions));
 
+    // The bodies' momentum without the wall friction the momentum equation
+    // gave their wall cells (coulombFriction::addWallForce): a body gets
+    // its Coulomb friction as a whole, per contact face (solveBodies), so
+    // that it sticks as a whole where its friction can hold it
+    volVectorField Ufree("Ufree", U);
+    forAll(Ufree.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if (isA<coulombFrictionFvPatchVectorField>(Up))
+        {
+            const vectorField& du =
+                refCast<const coulombFrictionFvPatchVectorField>(Up)
+               .velocityChange();
+            const labelUList& faceCells = Up.patch().faceCells();
+            forAll(faceCells, i)
+            {
+                if (cellBody[faceCells[i]] >= 0)
+                {
+                    Ufree[faceCells[i]] -= du[i];
+                }
+            }
+        }
+    }
+
     bodies_.setSize(nBodies);
     bodies_ = body();
-    sumBodies(cellBody, U, rho, p);
+    sumBodies(cellBody, Ufree, rho, p);
     solveBodies();
     project(cellBody, cellRegion, nRegions, U, phi);
 
