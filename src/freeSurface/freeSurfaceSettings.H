@@ -27,6 +27,13 @@ Description
     formats         (vtp obj);    // default (vtp)
     \endverbatim
 
+    An unknown keyword is refused naming the nearest valid one
+    (dictionaryKeywords.H); a folder or a file without a FoamFile header in
+    place of the dictionary is refused. The fields named are checked before
+    the first time is processed (checkFields); without 'stress' and
+    'elasticStress' a missing elastic stress (elasticity off) falls back to
+    'stress strainRate' (or 'none' without a density), with a note.
+
     strainRate is the rigid-test estimate of SPEC 1a:
     sigma = -rho D dx^2/dt with D = symm(grad U) and dx = cbrt(V_cell).
 
@@ -42,6 +49,7 @@ SourceFiles
 #include "dictionary.H"
 #include "Enum.H"
 #include "wordList.H"
+#include "fvMesh.H"
 
 namespace Foam
 {
@@ -57,6 +65,9 @@ public:
     //- The dictionary the settings come from (in system/)
     word dictName;
 
+    //- Its path, for the messages
+    fileName dictPath;
+
     //- Volume fraction field of the dense phase
     word alphaName;
 
@@ -68,6 +79,10 @@ public:
 
     //- Which stress to sample at the triangle centres
     stressType stress;
+
+    //- Whether 'stress' and 'elasticStress' were given (not defaults)
+    bool stressGiven;
+    bool elasticStressGiven;
 
     //- Elastic stress field (volSymmTensorField)
     word elasticName;
@@ -84,12 +99,25 @@ public:
     //- Write OBJ beside the VTP
     bool writeObj;
 
-    //- Read system/<dictName> (or use the defaults) of the case
+    //- The keywords read (the check of unknown ones, dictionaryKeywords.H):
+    //  a new keyword read by the constructor is added here
+    static wordList keywords();
+
+    //- Read system/<dictName> (or use the defaults) of the case; keywords
+    //  neither in keywords() nor in otherKeywords are refused
     explicit freeSurfaceSettings
     (
         const Time& runTime,
-        const word& dictName = "freeSurfaceDict"
+        const word& dictName = "freeSurfaceDict",
+        const wordList& otherKeywords = wordList()
     );
+
+    //- FatalIOError naming the file and the keyword when a field the
+    //  settings name is neither registered nor in the mesh's current time.
+    //  The default 'stress elastic' without an elastic stress field
+    //  (elasticity off, or time 0) falls back to strainRate (none without
+    //  a density), with a note
+    void checkFields(const fvMesh& mesh);
 
     //- The density for the strainRate stress (from the settings or
     //  constant/transportProperties); FatalIOError if neither has it

@@ -40,6 +40,7 @@ Description
 #include "fvOptions.H"
 #include "fvcSmooth.H"
 #include "rigidPlasticRheology.H"
+#include "startTimeCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -57,6 +58,10 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    // A start time folder cut short by a kill is refused before it is read
+    checkStartTime(runTime);
+
     #include "createMesh.H"
     #include "initContinuityErrs.H"
     #include "createPimpleControl.H"

@@ -68,6 +68,18 @@ int main(int argc, char *argv[])
     // this; distinct iso points are at least ~1e-6 cell sizes apart
     const scalar weldTolerance = 1e-10*mesh.bounds().mag();
 
+    // The fields named in the settings at every selected time, before
+    // anything is written (a default 'stress elastic' without an elastic
+    // stress falls back, saying so)
+    List<freeSurfaceSettings::stressType> stressAt(timeDirs.size());
+    forAll(timeDirs, timei)
+    {
+        runTime.setTime(timeDirs[timei], timei);
+        freeSurfaceSettings timeSettings(settings);
+        timeSettings.checkFields(mesh);
+        stressAt[timei] = timeSettings.stress;
+    }
+
     forAll(timeDirs, timei)
     {
         runTime.setTime(timeDirs[timei], timei);
@@ -75,8 +87,11 @@ int main(int argc, char *argv[])
 
         mesh.readUpdate();
 
+        freeSurfaceSettings timeSettings(settings);
+        timeSettings.stress = stressAt[timei];
+
         clockTime clock;
-        const freeSurfacePiece piece(extractFreeSurface(mesh, settings));
+        const freeSurfacePiece piece(extractFreeSurface(mesh, timeSettings));
         const scalar extractTime = returnReduce(clock.timeIncrement(), maxOp<scalar>());
         const scalar denseVolume = returnReduce(piece.denseVolume, sumOp<scalar>());
         const scalar maxAlpha = returnReduce(piece.maxAlpha, maxOp<scalar>());
@@ -104,7 +119,7 @@ int main(int argc, char *argv[])
 
             const fileName timeDir(outputDir/runTime.timeName());
             writeFreeSurface(surface, timeDir/"surface.vtp");
-            if (settings.writeObj)
+            if (timeSettings.writeObj)
             {
                 writeFreeSurface(surface, timeDir/"surface.obj");
             }

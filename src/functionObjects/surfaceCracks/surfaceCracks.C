@@ -10,6 +10,8 @@
 #include "IOField.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
+#include "floatingPointTrapsOff.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -90,30 +92,44 @@ Foam::functionObjects::surfaceCracks::~surfaceCracks()
 
 bool Foam::functionObjects::surfaceCracks::read(const dictionary& dict)
 {
+    // Every error here is a FatalIOError: the function-object loader turns
+    // a FatalError into a Warning and runs on without the cracks
     fvMeshFunctionObject::read(dict);
     dict.readIfPresent("dict", dictName_);
     advectEveryStep_ = dict.lookupOrDefault<bool>("advectEveryStep", true);
-
-    settings_.reset(new freeSurfaceSettings(time_, dictName_));
 
     const fileName dictFile(time_.globalPath()/"system"/dictName_);
     if (!isFile(dictFile))
     {
         FatalIOErrorInFunction(dict)
-            << "No " << dictFile << ": the settings of " << type()
+            << "No " << dictFile
+            << (isDir(dictFile) ? " (a folder)" : "")
+            << ": the settings of " << type()
             << " (a dictionary with sub-dictionaries retile, cracks and"
             << " tracking)" << exit(FatalIOError);
     }
+
+    // The surface keywords and the tracker's sub-dictionaries
+    settings_.reset
+    (
+        new freeSurfaceSettings
+        (
+            time_, dictName_, wordList({"retile", "cracks", "tracking"})
+        )
+    );
+    settings_->checkFields(mesh_);
+
     if (Pstream::master())
     {
         try
         {
+            const floatingPointTrapsOff noTraps;
             tracker_.reset(new crevasse::tracking::CrackTracker(dictFile));
         }
         catch (const std::exception& error)
         {
-            FatalErrorInFunction
-                << error.what() << exit(FatalError);
+            FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, dictFile)
+                << error.what() << exit(FatalIOError);
         }
         Info<< type() << ' ' << name() << ": surface "
             << settings_->alphaName << " = " << settings_->isoValue
@@ -131,6 +147,10 @@ bool Foam::functionObjects::surfaceCracks::restartFrom
     const bool inclusive
 )
 {
+    // The whole mesh's bounds: a state from another case lies outside
+    boundBox bounds(mesh_.points(), true);
+    bounds.inflate(0.05);
+
     bool restarted = false;
     if (Pstream::master())
     {
@@ -141,19 +161,95 @@ bool Foam::functionObjects::surfaceCracks::restartFrom
             const fileName state(outputDir_/stateTime/"cracks.state");
             try
             {
+                const floatingPointTrapsOff noTraps;
                 tracker_->loadState(state);
             }
             catch (const std::exception& error)
             {
-                FatalErrorInFunction
-                    << error.what() << exit(FatalError);
+                FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, state)
+                    << "Cannot continue the cracks: " << error.what() << nl
+                    << "    remove " << state.path() << " (the frame) or set"
+                    << " 'restart false;' in the function object to start"
+                    << " without cracks"
+                    << exit(FatalIOError);
             }
+            checkState(state, stateTime, time, inclusive, bounds);
             Info<< type() << ' ' << name() << ": continuing the cracks of "
                 << state << nl;
             restarted = true;
         }
     }
     return returnReduce(restarted, orOp<bool>());
+}
+
+
+void Foam::functionObjects::surfaceCracks::checkState
+(
+    const fileName& state,
+    const word& stateTime,
+    const scalar time,
+    const bool inclusive,
+    const boundBox& bounds
+) const
+{
+    scalar folderTime = 0;
+    readScalar(stateTime, folderTime);
+    const scalar tol = 1e-9*max(mag(folderTime), scalar(1));
+    const scalar savedTime = tracker_->stateTime();
+    auto refuse = [&](const std::string& why, const std::string& what)
+    {
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, state)
+            << "Cannot continue the cracks of " << state << ": "
+            << why.c_str() << nl << "    " << what.c_str()
+            << exit(FatalIOError);
+    };
+
+    if (mag(savedTime - folderTime) > tol)
+    {
+        refuse
+        (
+            "it holds the frame of time " + std::to_string(savedTime)
+          + ", not of its folder's time " + stateTime
+          + " (a state of another run?)",
+            "remove it, or set 'restart false;' in the function object"
+        );
+    }
+    label outside = 0;
+    for (const crevasse::Vec3& p : tracker_->crackPoints())
+    {
+        if (!bounds.contains(point(p.x(), p.y(), p.z())))
+        {
+            ++outside;
+        }
+    }
+    if (outside)
+    {
+        refuse
+        (
+            std::to_string(outside) + " of "
+          + std::to_string(tracker_->crackPoints().size())
+          + " crack points lie outside the mesh (a state of another case?)",
+            "remove " + state.path() + ", or set 'restart false;' in the"
+            " function object"
+        );
+    }
+    // The run starts later than the state: the cracks between (advected
+    // every step, the frame at the start time) are lost, and continuing
+    // would give other cracks and another flow than the run had. A run
+    // killed after writing a time folder and before its frame leaves this
+    if (inclusive && folderTime < time - tol)
+    {
+        refuse
+        (
+            "its time " + stateTime + " is before the start time "
+          + time_.timeName() + ", whose frame is missing (the run stopped"
+            " after writing time " + time_.timeName() + " and before its"
+            " frame)",
+            "restart from time " + stateTime + ": remove the time folders"
+            " after it (" + time_.timeName() + "), or set 'restart false;'"
+            " in the function object to start without cracks"
+        );
+    }
 }
 
 

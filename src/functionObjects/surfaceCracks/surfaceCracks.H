@@ -43,7 +43,16 @@ Description
 
     Restart: on construction the state of the latest time in
     postProcessing/<name> that is not after the start time is read back, so a
-    restarted run continues with the same cracks.
+    restarted run continues with the same cracks. A state that is older than
+    the start time (the run was killed after writing a time folder and
+    before its frame), that holds another time than its folder's or whose
+    points lie outside the mesh (another case's), or that cannot be read
+    (truncated, empty, garbage) stops the run with a FatalIOError naming it
+    and what to remove.
+
+    Every error in the settings (system/surfaceCracksDict: an unknown
+    keyword, a bad value, a field that is not there) is a FatalIOError at
+    start-up, naming the file and the keyword.
 
     Runs in parallel: each processor extracts its piece, the master welds
     them and carries the cracks.
@@ -85,6 +94,7 @@ SourceFiles
 #include "meshSearch.H"
 #include "clockTime.H"
 #include "autoPtr.H"
+#include "boundBox.H"
 
 #include "crevasse/tracking/crackTracker.hpp"
 
@@ -129,6 +139,18 @@ class surfaceCracks
         //- The latest time in outputDir_ with a state file, not after
         //  (inclusive) or before (not inclusive) the given time; -1 if none
         word stateTimeName(const scalar time, const bool inclusive) const;
+
+        //- FatalIOError (naming the state file) unless the loaded state is
+        //  of its folder's time, its points lie in bounds (the mesh's) and,
+        //  inclusive (a solver's restart), its time is the start time
+        void checkState
+        (
+            const fileName& state,
+            const word& stateTime,
+            const scalar time,
+            const bool inclusive,
+            const boundBox& bounds
+        ) const;
 
         //- Move the crack points over the last time step
         void advectCrackPoints();

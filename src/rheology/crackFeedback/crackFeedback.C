@@ -7,6 +7,8 @@
 #include "IOField.H"
 #include "syncTools.H"
 #include "treeBoundBox.H"
+#include "Time.H"
+#include "Switch.H"
 
 #include <map>
 #include <tuple>
@@ -119,6 +121,70 @@ Foam::crackFeedback::crackFeedback
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::crackFeedback::keywords()
+{
+    return {"active", "depth"};
+}
+
+
+void Foam::crackFeedback::checkPublisher(const dictionary& dict) const
+{
+    // The crack edges come from the surfaceCracks function object: without
+    // one (or with function objects off) the feedback would be silently off
+    const Time& runTime = mesh_.time();
+    const dictionary* functions = runTime.controlDict().findDict("functions");
+    bool found = false;
+    bool advects = false;
+    if (functions)
+    {
+        for (const entry& e : *functions)
+        {
+            if
+            (
+                e.isDict()
+             && e.dict().getOrDefault<word>("type", word::null)
+             == "surfaceCracks"
+             && e.dict().getOrDefault<Switch>("enabled", true)
+            )
+            {
+                found = true;
+                advects =
+                    advects
+                 || e.dict().getOrDefault<Switch>("advectEveryStep", true);
+            }
+        }
+    }
+
+    string why;
+    if (!found)
+    {
+        why =
+            "there is no (enabled) surfaceCracks function object in the"
+            " functions of " + runTime.controlDict().name();
+    }
+    else if (!advects)
+    {
+        why =
+            "the surfaceCracks function object of "
+          + runTime.controlDict().name()
+          + " has 'advectEveryStep false': it publishes no cracks in a run";
+    }
+    else if (!runTime.functionObjects().status())
+    {
+        why = "function objects are off (-noFunctionObjects)";
+    }
+    if (!why.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'active' in " << dict.name() << " switches the crack"
+            << " feedback on, but " << why.c_str() << nl
+            << "    the cracks come from the surfaceCracks function object"
+            << " (docs/surfaceCracks.md)"
+            << exit(FatalIOError);
+    }
+}
+
+
 void Foam::crackFeedback::read(const dictionary* dict)
 {
     using rheologyParameters::sign;
@@ -128,6 +194,10 @@ void Foam::crackFeedback::read(const dictionary* dict)
     {
         depth_ =
             rheologyParameters::read(*dict, "depth", sign::positive, active_, 0);
+    }
+    if (active_)
+    {
+        checkPublisher(*dict);
     }
     const IOobject::writeOption w =
         active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;

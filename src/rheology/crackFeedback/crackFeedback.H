@@ -78,10 +78,22 @@ class crackFeedback
         label nPlanes_;
 
 
+    // Private Member Functions
+
+        //- FatalIOError naming dict unless an enabled surfaceCracks
+        //  function object (advecting every step) is in the controlDict's
+        //  functions and function objects are on
+        void checkPublisher(const dictionary& dict) const;
+
+
 public:
 
     //- Construct from the 'cracks' dictionary (null: not active)
     crackFeedback(const fvMesh& mesh, const dictionary* dict);
+
+    //- The keywords read from 'cracks' (the check of unknown ones,
+    //  dictionaryKeywords.H): a new keyword read in read() is added here
+    static wordList keywords();
 
     //- Read the 'cracks' dictionary (null: not active)
     void read(const dictionary* dict);

@@ -200,6 +200,20 @@ Foam::elasticStrain::elasticStrain
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::elasticStrain::keywords()
+{
+    return
+    {
+        "active",
+        "modulus", "modulusCoeffs",
+        "yieldStrain", "yieldStrainCoeffs",
+        "flowRate",
+        "objective",
+        "bothSidesDiffusion"
+    };
+}
+
+
 void Foam::elasticStrain::read
 (
     const dictionary& dict,

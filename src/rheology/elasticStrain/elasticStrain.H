@@ -208,6 +208,10 @@ public:
         void updateParameters(const volScalarField& T);
 
         //- Re-read the parameters (runTimeModifiable)
+        //- The keywords read from 'elasticity' (the check of unknown ones,
+        //  dictionaryKeywords.H): a new keyword read in read() is added here
+        static wordList keywords();
+
         void read(const dictionary& dict, bool withTemperature = false);
 };
 

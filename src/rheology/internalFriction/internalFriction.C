@@ -22,6 +22,12 @@ Foam::internalFriction::internalFriction
 }
 
 
+Foam::wordList Foam::internalFriction::keywords()
+{
+    return {"active", "implicit"};
+}
+
+
 void Foam::internalFriction::read(const dictionary& dict)
 {
     active_ = dict.get<Switch>("active");

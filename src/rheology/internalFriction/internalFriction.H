@@ -78,6 +78,10 @@ public:
     bool active() const { return active_; }
     bool implicit() const { return implicit_; }
 
+    //- The keywords read from 'friction' (the check of unknown ones,
+    //  dictionaryKeywords.H): a new keyword read in read() is added here
+    static wordList keywords();
+
     void read(const dictionary& dict);
 
     //- The capped effective viscosity eta [Pa s], zero outside the dense

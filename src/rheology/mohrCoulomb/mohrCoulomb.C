@@ -20,6 +20,17 @@ Foam::mohrCoulomb::mohrCoulomb
 }
 
 
+Foam::wordList Foam::mohrCoulomb::keywords()
+{
+    return
+    {
+        "cohesion", "cohesionCoeffs",
+        "frictionCoefficient",
+        "equivalentStress"
+    };
+}
+
+
 void Foam::mohrCoulomb::read
 (
     const dictionary& dict,

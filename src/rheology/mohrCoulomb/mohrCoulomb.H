@@ -58,6 +58,11 @@ public:
         bool withTemperature = false
     );
 
+    //- The keywords read from 'rigidity' (with those of rigidRegions; the
+    //  check of unknown ones, dictionaryKeywords.H): a new keyword read in
+    //  read() is added here
+    static wordList keywords();
+
     void read
     (
         const dictionary& dict,

@@ -1,6 +1,8 @@
 #include "rheologyParameters.H"
 #include "error.H"
 
+#include <cmath>
+
 Foam::scalar Foam::rheologyParameters::read
 (
     const dictionary& dict,
@@ -30,6 +32,20 @@ void Foam::rheologyParameters::check
     const string& where
 )
 {
+    if (!std::isfinite(value))
+    {
+        // Before the sign: NaN fails every comparison, and an infinite
+        // modulus or cohesion would overflow (SIGFPE) in the first step
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << keyword << "' in " << dict.name()
+            << " must be a finite number, not " << value;
+        if (!where.empty())
+        {
+            FatalIOError<< " (" << where.c_str() << ")";
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+
     bool valid = false;
     const char* requirement = "";
     switch (condition)

@@ -4,6 +4,9 @@
 
 #include "rigidPlasticRheology.H"
 #include "rheologyParameters.H"
+#include "dictionaryKeywords.H"
+#include "floatingPointTrapsOff.H"
+#include "OSspecific.H"
 #include "fvm.H"
 #include "fvc.H"
 #include "IOmanip.H"
@@ -26,6 +29,16 @@ Foam::IOobject rheologyPropertiesIO(const Foam::fvMesh& mesh)
         Foam::IOobject::NO_WRITE
     );
 
+    if (Foam::isDir(io.objectPath()))
+    {
+        Foam::FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
+        )   << io.objectPath() << " is a folder, not a dictionary" << Foam::nl
+            << "    rigidPlasticInterFoam needs the file"
+            << " constant/rheologyProperties"
+            << Foam::exit(Foam::FatalIOError);
+    }
     if (!io.typeHeaderOk<Foam::IOdictionary>(true))
     {
         Foam::FatalIOError
@@ -35,6 +48,16 @@ Foam::IOobject rheologyPropertiesIO(const Foam::fvMesh& mesh)
             << "    rigidPlasticInterFoam needs constant/rheologyProperties"
             << " with the keywords phase, elasticity, rigidity and friction"
             << Foam::exit(Foam::FatalIOError);
+    }
+
+    // Parsed once without the overflow trap: a number too large for a
+    // double is then a FatalIOError naming file and keyword, not a SIGFPE
+    {
+        const Foam::floatingPointTrapsOff noTraps;
+        Foam::IOobject probe(io);
+        probe.readOpt() = Foam::IOobject::MUST_READ;
+        probe.registerObject() = false;
+        Foam::IOdictionary parsed(probe);
     }
     return io;
 }
@@ -61,7 +84,7 @@ Foam::rigidPlasticRheology::modelDict(const word& name) const
 }
 
 
-Foam::scalar Foam::rigidPlasticRheology::densePhaseDensity() const
+Foam::scalar Foam::rigidPlasticRheology::phaseDensity(const word& phase) const
 {
     if (!mesh_.foundObject<IOdictionary>("transportProperties"))
     {
@@ -69,12 +92,47 @@ Foam::scalar Foam::rigidPlasticRheology::densePhaseDensity() const
     }
     const dictionary& transport =
         mesh_.lookupObject<IOdictionary>("transportProperties");
-    const dictionary* phaseDict = transport.findDict(phaseName_);
+    const dictionary* phaseDict = transport.findDict(phase);
     if (!phaseDict || !phaseDict->found("rho"))
     {
         return 0;
     }
     return dimensionedScalar("rho", dimDensity, *phaseDict).value();
+}
+
+
+Foam::scalar Foam::rigidPlasticRheology::densePhaseDensity() const
+{
+    return phaseDensity(phaseName_);
+}
+
+
+void Foam::rigidPlasticRheology::checkKeywords() const
+{
+    using dictionaryKeywords::check;
+    using dictionaryKeywords::join;
+
+    // The models list the keywords they read beside their read()
+    check
+    (
+        *this,
+        {"phase", "elasticity", "rigidity", "friction", "temperature", "cracks"}
+    );
+    check(modelDict("elasticity"), elasticStrain::keywords());
+    check
+    (
+        modelDict("rigidity"),
+        join({mohrCoulomb::keywords(), rigidRegions::keywords()})
+    );
+    check(modelDict("friction"), internalFriction::keywords());
+    if (const dictionary* dictPtr = findDict("temperature"))
+    {
+        check(*dictPtr, thermalModel::keywords());
+    }
+    if (const dictionary* dictPtr = findDict("cracks"))
+    {
+        check(*dictPtr, crackFeedback::keywords());
+    }
 }
 
 
@@ -99,6 +157,24 @@ void Foam::rigidPlasticRheology::readControls()
             << "    Valid phases: " << phaseNames_
             << exit(FatalIOError);
     }
+    // The rheology is that of the dense phase: naming the light one (air)
+    // would make the air rigid or elastic
+    for (const word& other : phaseNames_)
+    {
+        if (other != phaseName_ && phaseDensity(other) > densePhaseDensity())
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'phase' in " << objectPath() << " is '"
+                << phaseName_ << "' (rho " << densePhaseDensity()
+                << " kg/m^3 in constant/transportProperties), lighter than '"
+                << other << "' (rho " << phaseDensity(other) << " kg/m^3)"
+                << nl << "    the rheology is that of the dense phase: set"
+                << " 'phase " << other << ";'"
+                << exit(FatalIOError);
+        }
+    }
+
+    checkKeywords();
 
     // The temperature first: the other parameters may be functions of it
     const dictionary* temperatureDict = findDict("temperature");
@@ -390,7 +466,12 @@ Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
 
 bool Foam::rigidPlasticRheology::read()
 {
-    if (regIOobject::read())
+    bool changed = false;
+    {
+        const floatingPointTrapsOff noTraps;
+        changed = regIOobject::read();
+    }
+    if (changed)
     {
         readControls();
         return true;

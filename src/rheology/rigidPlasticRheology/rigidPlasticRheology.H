@@ -56,6 +56,11 @@ Description
     is zero and the elastic strain across the crack is released, and the
     faces they cross separate rigid bodies (crackFeedback.H).
 
+    An unknown keyword (a misspelt one) stops the solver, naming the file,
+    the keyword and the nearest valid one; each model lists the keywords it
+    reads in its keywords(), beside its read(). 'phase' must name the
+    denser phase of constant/transportProperties.
+
     Every sub-dictionary but 'temperature' and 'cracks' needs its 'active'
     switch; the
     parameters of an active model are required, those of an inactive one are
@@ -160,9 +165,17 @@ class rigidPlasticRheology
 
         void readControls();
 
+        //- The density of a phase from constant/transportProperties (zero
+        //  if it cannot be found)
+        scalar phaseDensity(const word& phase) const;
+
         //- The density of the dense phase from constant/transportProperties
         //  (zero if it cannot be found)
         scalar densePhaseDensity() const;
+
+        //- FatalIOError for an unknown keyword in the file or a
+        //  sub-dictionary (each model's keywords(), dictionaryKeywords.H)
+        void checkKeywords() const;
 
         //- Evaluate the temperature-dependent parameters from T
         void updateParameters();

@@ -773,6 +773,12 @@ void Foam::rigidRegions::project
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::rigidRegions::keywords()
+{
+    return {"active", "stress", "report", "surfaceAlpha"};
+}
+
+
 void Foam::rigidRegions::read(const dictionary& dict)
 {
     active_ = dict.get<Switch>("active");

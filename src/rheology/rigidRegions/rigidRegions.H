@@ -229,6 +229,11 @@ public:
         const volSymmTensorField& tau
     );
 
+    //- The keywords read from 'rigidity' (with those of mohrCoulomb; the
+    //  check of unknown ones, dictionaryKeywords.H): a new keyword read in
+    //  read() is added here
+    static wordList keywords();
+
     void read(const dictionary& dict);
 };
 

@@ -4,6 +4,7 @@
 
 #include "temperatureDependentParameter.H"
 #include "Constant.H"
+#include "stringOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -57,6 +58,43 @@ Foam::temperatureDependentParameter::evaluate(const scalarField& T) const
 }
 
 
+void Foam::temperatureDependentParameter::checkNotNumberWord
+(
+    const dictionary& dict
+) const
+{
+    const entry* ePtr = dict.findEntry(keyword_, keyType::LITERAL);
+    if (!ePtr || !ePtr->isStream())
+    {
+        return;
+    }
+    // 'nan', 'inf', '-inf': OpenFOAM reads them as words, which
+    // Function1::New would take for an unknown function type
+    ITstream& is = ePtr->stream();
+    label i = 0;
+    if (is.size() > 1 && is[0].isPunctuation() && is[0].pToken() == token::SUBTRACT)
+    {
+        ++i;
+    }
+    if (i < is.size() && is[i].isWord())
+    {
+        word w(is[i].wordToken());
+        w = stringOps::lower(w);
+        if (w == "nan" || w == "inf" || w == "infinity")
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__,
+                dict.name(), ePtr->startLineNumber(), ePtr->endLineNumber()
+            )   << "Entry '" << keyword_ << "' in " << dict.name() << " is '"
+                << (i ? "-" : "") << is[i].wordToken()
+                << "': it must be a finite number (or a function of the"
+                << " temperature)" << exit(FatalIOError);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::temperatureDependentParameter::read
@@ -73,6 +111,8 @@ void Foam::temperatureDependentParameter::read
 
     if (dict.found(keyword_) || required)
     {
+        checkNotNumberWord(dict);
+
         // Missing and required: Function1::New names the keyword and file
         function_ = Function1<scalar>::New(keyword_, dict);
 

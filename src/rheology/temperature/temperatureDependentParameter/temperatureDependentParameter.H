@@ -69,6 +69,10 @@ class temperatureDependentParameter
         //- Evaluate the function at T, checking every value
         tmp<scalarField> evaluate(const scalarField& T) const;
 
+        //- FatalIOError naming dict and keyword when the value is the word
+        //  nan or inf (not a number, not a function type)
+        void checkNotNumberWord(const dictionary& dict) const;
+
         temperatureDependentParameter
         (
             const temperatureDependentParameter&

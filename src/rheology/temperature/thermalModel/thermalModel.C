@@ -91,6 +91,20 @@ Foam::thermalModel::thermalModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::thermalModel::keywords()
+{
+    return
+    {
+        "active",
+        "conductivity",
+        "specificHeat",
+        "heatTransferCoefficient",
+        "emissivity",
+        "ambientTemperature"
+    };
+}
+
+
 void Foam::thermalModel::read(const dictionary* dictPtr)
 {
     if (!dictPtr)

@@ -164,6 +164,10 @@ public:
         void correct(const surfaceScalarField& alphaPhi);
 
         //- Re-read (runTimeModifiable); dictPtr null: inactive
+        //- The keywords read from 'temperature' (the check of unknown ones,
+        //  dictionaryKeywords.H): a new keyword read in read() is added here
+        static wordList keywords();
+
         void read(const dictionary* dictPtr);
 };
 
