@@ -7,7 +7,8 @@ Description
     on a missing field, or (phi, E missing) quietly restart from other
     values. Before anything is read, the start time folder, if a run wrote
     it (it has uniform/time), must hold every file the previous written
-    time holds (or U, p_rgh, p and phi when there is none), each ending with
+    time holds (or U, p_rgh, p, phi and alpha.<first phase> when there is
+    none), each ending with
     OpenFOAM's end divider. Otherwise a FatalIOError names the folder, what
     is wrong with it, and the time folder to restart from.
 
@@ -18,6 +19,7 @@ Description
 
 #include "OSspecific.H"
 #include "IFstream.H"
+#include "IOdictionary.H"
 
 #include <fstream>
 
@@ -107,7 +109,26 @@ void checkStartTime(const Foam::Time& runTime)
         }
         if (expected.empty())
         {
+            // The first written time: the fields interFoam always writes
             expected = wordHashSet({"U", "p_rgh", "p", "phi"});
+            IOobject transportIO
+            (
+                "transportProperties",
+                runTime.constant(),
+                runTime,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            );
+            if (transportIO.typeHeaderOk<IOdictionary>(true))
+            {
+                const IOdictionary transport(transportIO);
+                wordList phases;
+                if (transport.readIfPresent("phases", phases) && phases.size())
+                {
+                    expected.insert("alpha." + phases[0]);
+                }
+            }
         }
 
         const wordHashSet present(fieldFiles(timeDir));
