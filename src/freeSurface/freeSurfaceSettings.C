@@ -46,7 +46,8 @@ Foam::dictionary readOptionalDict
         false
     );
 
-    const Foam::fileName path(io.objectPath());
+    // The case's own file (in parallel the processors read it there too)
+    const Foam::fileName path(runTime.globalPath()/instance/name);
     if (Foam::isDir(path))
     {
         Foam::FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path)
@@ -98,7 +99,7 @@ Foam::freeSurfaceSettings::freeSurfaceSettings
 )
 :
     dictName(dictName),
-    dictPath(runTime.path()/runTime.system()/dictName),
+    dictPath(runTime.globalPath()/runTime.system()/dictName),
     alphaName(),
     isoValue(0.5),
     velocityName("U"),

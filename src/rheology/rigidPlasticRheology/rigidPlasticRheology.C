@@ -29,12 +29,17 @@ Foam::IOobject rheologyPropertiesIO(const Foam::fvMesh& mesh)
         Foam::IOobject::NO_WRITE
     );
 
-    if (Foam::isDir(io.objectPath()))
+    // The case's own file (in parallel the processors read it there too)
+    const Foam::fileName path
+    (
+        mesh.time().globalPath()/mesh.time().constant()/"rheologyProperties"
+    );
+    if (Foam::isDir(path))
     {
         Foam::FatalIOError
         (
-            FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
-        )   << io.objectPath() << " is a folder, not a dictionary" << Foam::nl
+            FUNCTION_NAME, __FILE__, __LINE__, path
+        )   << path << " is a folder, not a dictionary" << Foam::nl
             << "    rigidPlasticInterFoam needs the file"
             << " constant/rheologyProperties"
             << Foam::exit(Foam::FatalIOError);
