@@ -41,6 +41,7 @@ Description
 #include "fvcSmooth.H"
 #include "rigidPlasticRheology.H"
 #include "coulombFrictionFvPatchVectorField.H"
+#include "startTimeCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,6 +59,10 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    // A start time folder cut short by a kill is refused before it is read
+    checkStartTime(runTime);
+
     #include "createMesh.H"
     #include "initContinuityErrs.H"
     #include "createPimpleControl.H"

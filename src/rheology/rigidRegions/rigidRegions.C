@@ -806,6 +806,12 @@ void Foam::rigidRegions::project
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::rigidRegions::keywords()
+{
+    return {"active", "stress", "report", "surfaceAlpha"};
+}
+
+
 void Foam::rigidRegions::read(const dictionary& dict)
 {
     active_ = dict.get<Switch>("active");
