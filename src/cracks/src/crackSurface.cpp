@@ -15,6 +15,8 @@ namespace crevasse::cracks {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// The stress shadow is cut off where exp(-x/L) < 1e-3.
+constexpr double kShadowReach = 6.9;
 
 Mat2 unpack(const Vec3& s) {
     Mat2 m;
@@ -40,6 +42,11 @@ double angleBetween(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
+// Force of one element on its corner c (3.8) for the stress `s`.
+inline Vec3 cornerForceOf(const ElementOperator& op, const Mat2& s, int c) {
+    return -op.area * (op.toWorld * (s * op.gradients.row(c).transpose()));
+}
+
 // ---------------------------------------------------------------------------------------
 // Set-up
 
@@ -53,8 +60,6 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     const int nP = int(points_.size()), nT = int(tris_.size());
     origin_.resize(nP);
     std::iota(origin_.begin(), origin_.end(), 0);
-    toughness_.resize(nP);
-    for (int v = 0; v < nP; ++v) toughness_[v] = drawToughness();
     version_.assign(nP, 0);
     parent_.resize(nT);
     std::iota(parent_.begin(), parent_.end(), 0);
@@ -62,6 +67,8 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     vertexTris_.assign(nP, {});
     for (int t = 0; t < nT; ++t)
         for (int c : tris_[t]) vertexTris_[c].push_back(t);
+    std::vector<double> variation(nP);
+    for (int v = 0; v < nP; ++v) variation[v] = drawVariation();
 
     for (const auto& [name, field] : input.pointData) {
         if (field.values.size() != std::size_t(nP) * field.components()) continue;
@@ -95,14 +102,199 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
         kappaMax_ = params_.clampFactor * sum / nT;
     }
     for (int t = 0; t < nT; ++t) updateElement(t);
+    for (int v = 0; v < nP; ++v) setResponse(v, variation[v]);
 
     sigma_.assign(nT, Vec3::Zero());
     setInitialStress(input);
+
+    if (params_.stressShadow > 0.0) {
+        shadowCell_ = kShadowReach * params_.stressShadow;
+        for (int t = 0; t < nT; ++t) addToShadowGrid(t);
+        unshadowed_ = sigma_;
+        shadowDistance_.assign(nT, 1e300);
+        shadowNormal_.assign(nT, Vec3::Zero());
+    }
 }
 
-double CrackSurface::drawToughness() {
+double CrackSurface::drawVariation() {
     const double u = uniform01(rng_);
-    return params_.toughness * (1.0 + params_.toughnessVariation * (2.0 * u - 1.0));
+    return 1.0 + params_.toughnessVariation * (2.0 * u - 1.0);
+}
+
+void CrackSurface::setResponse(int v, double variation) {
+    // The node's v+ under sigma = sigma_0 d d^T is sigma_0 r(d) (forces are linear in a
+    // tensile stress, zeta of one sign is homogeneous in them), so with r(d) sampled over
+    // the tangent directions, "v+ > sigma_t r(n+)" is "the stress across the crack plane
+    // passes sigma_t" on any mesh. (An interior node of a regular grid of spacing h has
+    // r(x) = h, README's hand value.)
+    const std::size_t v0 = std::size_t(v);
+    if (response_.size() < (v0 + 1) * kResponseDirections) {
+        response_.resize((v0 + 1) * kResponseDirections, 0.0);
+        responseAxis_.resize(v0 + 1, Vec3::UnitX());
+        responseNormal_.resize(v0 + 1, Vec3::UnitZ());
+        spacing_.resize(v0 + 1, 0.0);
+        toughness_.resize(v0 + 1, 0.0);
+        variation_.resize(v0 + 1, 1.0);
+    }
+    variation_[v] = variation;
+    Vec3 N = Vec3::Zero();
+    for (int t : vertexTris_[v]) N += frames_[t].area * frames_[t].n;
+    N = N.norm() > 0 ? Vec3(N.normalized()) : Vec3::UnitZ();
+    Vec3 axis = N.cross(std::abs(N.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
+    axis.normalize();
+    responseAxis_[v] = axis;
+    responseNormal_[v] = N;
+    double sum = 0.0, least = 1e300;
+    for (int k = 0; k < kResponseDirections; ++k) {
+        const double angle = kPi * k / kResponseDirections;
+        const Vec3 d = std::cos(angle) * axis + std::sin(angle) * N.cross(axis);
+        SeparationSums sums;
+        for (int t : vertexTris_[v]) {
+            const Vec2 dl(d.dot(frames_[t].u), d.dot(frames_[t].v));
+            const Mat2 unit = dl * dl.transpose();
+            sums.add(cornerForceOf(ops_[t], unit, cornerOf(tris_[t], v)), Vec3::Zero());
+        }
+        const double r = vertexTris_[v].size() < 2 ? 0.0 : std::max(0.0, largestEigen(sums.tensor()).value);
+        response_[v0 * kResponseDirections + k] = r;
+        sum += r;
+    }
+    spacing_[v] = sum / kResponseDirections;
+    // A boundary node hardly responds to a stress across the boundary; its threshold there
+    // is kept at half its mean, so that other stress states (a tip's boost) cannot break it
+    // at no stress at all.
+    for (int k = 0; k < kResponseDirections; ++k) {
+        double& r = response_[v0 * kResponseDirections + k];
+        r = std::max(r, 0.5 * spacing_[v]);
+        least = std::min(least, r);
+    }
+    // toughness_ is the node's least threshold: the queue's cheap test against it is exact
+    // in toughness units and a lower bound in physical ones.
+    toughness_[v] = params_.tensileStrength > 0.0 ? params_.tensileStrength * least * variation
+                                                  : params_.toughness * variation;
+}
+
+void CrackSurface::copyResponse(int from) {
+    const std::size_t n = response_.size() / kResponseDirections;
+    response_.insert(response_.end(), response_.begin() + std::ptrdiff_t(from) * kResponseDirections,
+                     response_.begin() + std::ptrdiff_t(from + 1) * kResponseDirections);
+    responseAxis_.push_back(responseAxis_[from]);
+    responseNormal_.push_back(responseNormal_[from]);
+    spacing_.push_back(spacing_[from]);
+    toughness_.push_back(toughness_[from]);
+    variation_.push_back(variation_[from]);
+    (void)n;
+}
+
+double CrackSurface::threshold(int v, const Vec3& direction) const {
+    if (!(params_.tensileStrength > 0.0)) return toughness_[v];
+    const Vec3& axis = responseAxis_[v];
+    const Vec3 other = responseNormal_[v].cross(axis);
+    double angle = std::atan2(direction.dot(other), direction.dot(axis));
+    if (angle < 0) angle += kPi;
+    if (angle >= kPi) angle -= kPi;
+    const double x = angle / kPi * kResponseDirections;
+    const int k0 = std::min(int(x), kResponseDirections - 1), k1 = (k0 + 1) % kResponseDirections;
+    const double w = x - k0;
+    const double* r = &response_[std::size_t(v) * kResponseDirections];
+    return params_.tensileStrength * ((1.0 - w) * r[k0] + w * r[k1]) * variation_[v];
+}
+
+void CrackSurface::addToShadowGrid(int t) {
+    const Vec3& c = frames_[t].centroid;
+    const long long i = (long long)std::floor(c.x() / shadowCell_), j = (long long)std::floor(c.y() / shadowCell_),
+                    k = (long long)std::floor(c.z() / shadowCell_);
+    shadowGrid_[(i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL)].push_back(t);
+}
+
+void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched) {
+    // Shear lag in a brittle layer (Hutchinson & Suo 1992): beside a straight crack the
+    // traction across it, sigma_nn and sigma_nt, recovers as 1 - exp(-x/L) with the distance
+    // x; sigma_tt along the crack is untouched, and a crack in compression carries its
+    // normal stress. An element is shadowed by its nearest crack edge among those its
+    // centroid projects onto (a distance, so the same in metres on any mesh; beyond a tip
+    // nothing is shadowed).
+    const double L = params_.stressShadow;
+    const Vec3 P = points_[a], d = points_[b] - points_[a];
+    const double len2 = d.squaredNorm();
+    if (!(len2 > 0.0)) return;
+    Vec3 N = Vec3::Zero();
+    for (int t : vertexTris_[a]) N += frames_[t].area * frames_[t].n;
+    for (int t : vertexTris_[b]) N += frames_[t].area * frames_[t].n;
+    const Vec3 nWorld = d.cross(N);
+    if (!(nWorld.norm() > 0.0)) return;
+    const Vec3 n = nWorld.normalized();
+    const double reach = kShadowReach * L;
+    const Vec3 lo = P.cwiseMin(points_[b]) - Vec3::Constant(reach), hi = P.cwiseMax(points_[b]) + Vec3::Constant(reach);
+    shadowStamp_.resize(tris_.size(), 0);
+    ++shadowVisit_;
+    for (long long i = (long long)std::floor(lo.x() / shadowCell_); i <= (long long)std::floor(hi.x() / shadowCell_); ++i)
+        for (long long j = (long long)std::floor(lo.y() / shadowCell_); j <= (long long)std::floor(hi.y() / shadowCell_); ++j)
+            for (long long k = (long long)std::floor(lo.z() / shadowCell_); k <= (long long)std::floor(hi.z() / shadowCell_);
+                 ++k) {
+                auto cell = shadowGrid_.find((i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL));
+                if (cell == shadowGrid_.end()) continue;
+                for (int t : cell->second) {
+                    if (shadowStamp_[t] == shadowVisit_) continue;
+                    shadowStamp_[t] = shadowVisit_;
+                    const Vec3 r = frames_[t].centroid - P;
+                    const double along = r.dot(d) / len2;
+                    if (!(along >= 0.0 && along < 1.0)) continue;
+                    const double x = (r - along * d).norm();
+                    if (x > reach) continue;
+                    if (!(x < shadowDistance_[t])) continue;
+                    shadowDistance_[t] = x;
+                    shadowNormal_[t] = n;
+                    applyShadow(t);
+                    if (touched)
+                        for (int c : tris_[t]) touched->push_back(c);
+                }
+            }
+}
+
+void CrackSurface::applyShadow(int t) {
+    const Mat2 s = unpack(unshadowed_[t]);
+    sigma_[t] = unshadowed_[t];
+    Vec2 nl(shadowNormal_[t].dot(frames_[t].u), shadowNormal_[t].dot(frames_[t].v));
+    if (!(nl.norm() > 0.5)) return;  // an element turned away from the crack
+    nl.normalize();
+    const Vec2 tl(-nl.y(), nl.x());
+    const double snn = nl.dot(s * nl), snt = nl.dot(s * tl);
+    if (!(snn > 0.0)) return;
+    const double keep = std::exp(-shadowDistance_[t] / params_.stressShadow);
+    const Mat2 traction = snn * nl * nl.transpose() + snt * (nl * tl.transpose() + tl * nl.transpose());
+    sigma_[t] = pack(s - keep * traction);
+}
+
+void CrackSurface::flushShadows(bool all, std::vector<int>* touched) {
+    std::vector<std::array<int, 3>> waiting;
+    for (const auto& p : pendingShadows_) {
+        if (!all && tips_.count(p[0])) waiting.push_back(p);
+        else shadowAcross(p[1], p[2], touched);
+    }
+    pendingShadows_ = std::move(waiting);
+}
+
+void CrackSurface::flushTip(int tip, std::vector<int>* touched) {
+    std::vector<std::array<int, 3>> waiting;
+    for (const auto& p : pendingShadows_) {
+        if (p[0] != tip) waiting.push_back(p);
+        else shadowAcross(p[1], p[2], touched);
+    }
+    pendingShadows_ = std::move(waiting);
+}
+
+void CrackSurface::shadowAllCrackEdges() {
+    if (!(params_.stressShadow > 0.0)) return;
+    std::vector<EdgeKey> keys;
+    for (const auto& [key, id] : crackEdges_) keys.push_back(key);
+    std::sort(keys.begin(), keys.end());
+    // Coincident copies of one crack edge (its two lips) shadow once.
+    std::set<std::pair<int, int>> done;
+    for (const EdgeKey& key : keys) {
+        const int a = origin_[key.a], b = origin_[key.b];
+        if (!done.insert({std::min(a, b), std::max(a, b)}).second) continue;
+        shadowAcross(key.a, key.b, nullptr);
+    }
 }
 
 void CrackSurface::validateInput(const TriangleMesh& mesh) const {
@@ -314,7 +506,8 @@ int CrackSurface::countFailingNodes() const {
     int count = 0;
     for (int v = 0; v < int(points_.size()); ++v) {
         if (vertexTris_[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
-        if (largestEigen(zeta[v]).value > toughness_[v]) ++count;
+        const PrincipalValue pv = largestEigen(zeta[v]);
+        if (pv.value > threshold(v, pv.direction)) ++count;
     }
     return count;
 }
@@ -323,13 +516,26 @@ int CrackSurface::countFailingNodes() const {
 // Iteration
 
 void CrackSurface::run() {
-    for (int i = 0; i < params_.iterations; ++i) iterate();
+    // Without relaxation an iteration that splits nothing changes nothing: stop there.
+    const bool relaxes = params_.relaxationSteps > 0 && params_.relaxationRate > 0.0;
+    for (int i = 0; i < params_.iterations; ++i) {
+        const int before = stats_.splits;
+        iterate();
+        if (!relaxes && stats_.splits == before) break;
+    }
+    flushShadows(true, nullptr);
 }
 
 void CrackSurface::iterate() {
     // The queue holds exact values of v+ and, for nodes not evaluated yet, upper bounds
     // (Gershgorin): a bound at the top is replaced by the exact value, so the node split is
     // always the one with the largest v+ while most nodes never need an eigen-solve.
+    // Tips left from the last iteration that no longer fail cast their crack's shadow first.
+    std::vector<int> arrestedTips;
+    for (const auto& p : pendingShadows_)
+        if (const PrincipalValue pv = largestEigen(separationTensor(p[0])); !(pv.value > threshold(p[0], pv.direction)))
+            arrestedTips.push_back(p[0]);
+    for (int w : arrestedTips) flushTip(w, nullptr);
     std::vector<Mat3>& zeta = zetaScratch_;
     computeAllSeparation(zeta);
     std::priority_queue<QueueEntry> queue;
@@ -340,7 +546,7 @@ void CrackSurface::iterate() {
         if (vertexTris_[v].size() < 2) continue;
         const double bound = largestEigenBound(zeta[v]);
         if (bound <= toughness_[v]) continue;
-        queue.push({bound, v, version_[v]});
+        queue.push({bound, v, version_[v], queueRank(v)});
         ++candidates;
     }
     stats_.lastFailingNodes = candidates;
@@ -357,11 +563,12 @@ void CrackSurface::iterate() {
             // Still holds the iteration's tensor (its version is unchanged).
             const PrincipalValue pv = largestEigen(zeta[e.vertex]);
             exact[e.vertex] = 1;
-            if (pv.value > toughness_[e.vertex]) queue.push({pv.value, e.vertex, version_[e.vertex]});
+            if (pv.value > threshold(e.vertex, pv.direction))
+                queue.push({pv.value, e.vertex, version_[e.vertex], queueRank(e.vertex)});
             continue;
         }
         const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
-        if (!(pv.value > toughness_[e.vertex])) continue;
+        if (!(pv.value > threshold(e.vertex, pv.direction))) continue;
         touched.clear();
         const bool split = splitNode(e.vertex, pv, touched);
         if (split) {
@@ -377,15 +584,27 @@ void CrackSurface::iterate() {
         gaveUp.resize(points_.size(), 0);
         exact.resize(points_.size(), 0);
         version_.resize(points_.size(), 0);
-        for (int w : touched) {
-            ++version_[w];
-            gaveUp[w] = 0;
-            exact[w] = 1;
-            if (vertexTris_[w].size() < 2) continue;
-            const Mat3 z = separationTensor(w);
-            if (largestEigenBound(z) <= toughness_[w]) continue;
-            const PrincipalValue p = largestEigen(z);
-            if (p.value > toughness_[w]) queue.push({p.value, w, version_[w]});
+        std::vector<int> arrested;  // tips that no longer fail: their crack's shadow falls now
+        auto reevaluate = [&](const std::vector<int>& nodes) {
+            for (int w : nodes) {
+                ++version_[w];
+                gaveUp[w] = 0;
+                exact[w] = 1;
+                if (vertexTris_[w].size() < 2) continue;
+                const Mat3 z = separationTensor(w);
+                const PrincipalValue p = largestEigenBound(z) <= toughness_[w] ? PrincipalValue{} : largestEigen(z);
+                if (p.value > threshold(w, p.direction)) queue.push({p.value, w, version_[w], queueRank(w)});
+                else if (queueRank(w)) arrested.push_back(w);
+            }
+        };
+        reevaluate(touched);
+        if (!split && queueRank(e.vertex)) arrested.push_back(e.vertex);
+        if (!arrested.empty()) {
+            std::vector<int> shadowed;
+            for (int w : arrested) flushTip(w, &shadowed);
+            std::sort(shadowed.begin(), shadowed.end());
+            shadowed.erase(std::unique(shadowed.begin(), shadowed.end()), shadowed.end());
+            reevaluate(shadowed);
         }
         if (!split) gaveUp[e.vertex] = 1;
     }
@@ -585,7 +804,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
     const int q = int(points_.size());
     points_.push_back((1.0 - lambda) * points_[a] + lambda * points_[b]);
     origin_.push_back(q);
-    toughness_.push_back(drawToughness());
+    const double variation = drawVariation();
     version_.push_back(0);
     vertexTris_.emplace_back();
     for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
@@ -605,6 +824,8 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
         const int e0 = tri[k], e1 = tri[(k + 1) % 3], o = tri[(k + 2) % 3];
         const ElementFrame parentFrame = frames_[t];
         const Mat2 parentStress = stress(t);
+        const bool shadows = shadowCell_ > 0.0;
+        const Mat2 parentUnshadowed = shadows ? unpack(unshadowed_[t]) : Mat2::Zero();
         const int t2 = int(tris_.size());
         tris_[t] = {e0, q, o};
         tris_.push_back({q, e1, o});
@@ -616,6 +837,15 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
         for (int child : {t, t2}) {
             updateElement(child);
             sigma_[child] = pack(rotateIntoChild(parentStress, parentFrame, frames_[child]));
+            if (shadows) {
+                if (child == t2) {
+                    unshadowed_.emplace_back();
+                    shadowDistance_.push_back(shadowDistance_[t]);
+                    shadowNormal_.push_back(shadowNormal_[t]);
+                }
+                unshadowed_[child] = pack(rotateIntoChild(parentUnshadowed, parentFrame, frames_[child]));
+                addToShadowGrid(child);
+            }
         }
         std::replace(vertexTris_[e1].begin(), vertexTris_[e1].end(), t, t2);
         vertexTris_[o].push_back(t2);
@@ -623,6 +853,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
         vertexTris_[q].push_back(t2);
         touched.insert(touched.end(), {e0, e1, o, q});
     }
+    setResponse(q, variation);
     return q;
 }
 
@@ -669,7 +900,7 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
         const int nv = int(points_.size());
         points_.push_back(points_[v]);
         origin_.push_back(origin_[v]);
-        toughness_.push_back(toughness_[v]);
+        copyResponse(v);
         version_.push_back(0);
         vertexTris_.emplace_back();
         for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
@@ -742,7 +973,7 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
     if (cutCount < (fan.closed ? 2 : 1)) return false;
     if (cuts[0].exists && cuts[1].exists && cuts[0].vertex >= 0 && cuts[0].vertex == cuts[1].vertex) return false;
 
-    const double excess = failure.value - toughness_[v];
+    const double excess = failure.value - threshold(v, failure.direction);
     const int crackId = findOrNewCrackId(v);
     std::vector<int> ends;
     for (const Cut& cut : cuts) {
@@ -778,6 +1009,10 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
             auto it = crackEdges_.find(EdgeKey(c, w));
             if (it != crackEdges_.end() && edgeTriangleCount(c, w) >= 2) crackEdges_.erase(it);
         }
+    if (opened && params_.stressShadow > 0.0) {
+        for (int w : ends) pendingShadows_.push_back({w, v, w});
+        flushShadows(false, &touched);  // all but those ending at a tip
+    }
     return opened;
 }
 
@@ -904,6 +1139,7 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
         }
     }
     version_.resize(points_.size(), 0);
+    shadowAllCrackEdges();
     return missing;
 }
 
@@ -944,7 +1180,9 @@ int CrackSurface::applyCrackEdges(const std::vector<CrackEdge>& edges) {
         endpoints.insert(e.a);
         endpoints.insert(e.b);
     }
-    return missing + openMarkedEdges(endpoints);
+    missing += openMarkedEdges(endpoints);
+    shadowAllCrackEdges();
+    return missing;
 }
 
 // ---------------------------------------------------------------------------------------

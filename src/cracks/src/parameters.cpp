@@ -42,6 +42,8 @@ void validate(const CrackParameters& p) {
     require(std::isfinite(p.stress.magnitude), "stress magnitude must be finite");
     require(std::isfinite(p.stress.scale), "stress scale must be finite");
     require(p.toughness > 0.0 && std::isfinite(p.toughness), "toughness must be > 0");
+    require(p.tensileStrength >= 0.0 && std::isfinite(p.tensileStrength), "tensileStrength must be > 0");
+    require(p.stressShadow >= 0.0 && std::isfinite(p.stressShadow), "stressShadow must be > 0");
     require(p.iterations >= 0, "iterations must be >= 0");
     require(p.splitsPerIteration >= 1, "splitsPerIteration must be >= 1");
     require(p.relaxationSteps >= 0, "relaxationSteps must be >= 0");
@@ -59,10 +61,22 @@ void validate(const CrackParameters& p) {
 CrackParameters readParameters(const Dictionary& dict) {
     dict.checkKeywords({"FoamFile", "stress", "toughness", "iterations", "splitsPerIteration", "relaxationSteps",
                         "relaxationRate", "propagation", "snapAngle", "boundarySnapAngle", "clampFactor",
-                        "toughnessVariation", "seed", "openWidth"});
+                        "toughnessVariation", "seed", "openWidth", "tensileStrength", "stressShadow"});
     CrackParameters p;
     if (dict.found("stress")) p.stress = readStress(dict.subDict("stress"));
     p.toughness = dict.getScalar("toughness", p.toughness);
+    if (dict.found("tensileStrength")) {
+        if (dict.found("toughness"))
+            dict.fail("tensileStrength", "give either tensileStrength [Pa] or toughness [N/m], not both");
+        p.tensileStrength = dict.getScalar("tensileStrength");
+        if (!(p.tensileStrength > 0.0)) dict.fail("tensileStrength", "must be > 0");
+        // Physical units: the thesis relaxation (in element units) is off unless asked for.
+        p.relaxationSteps = 0;
+    }
+    if (dict.found("stressShadow")) {
+        p.stressShadow = dict.getScalar("stressShadow");
+        if (!(p.stressShadow > 0.0)) dict.fail("stressShadow", "must be > 0");
+    }
     p.iterations = int(dict.getInteger("iterations", p.iterations));
     p.splitsPerIteration = int(dict.getInteger("splitsPerIteration", p.splitsPerIteration));
     p.relaxationSteps = int(dict.getInteger("relaxationSteps", p.relaxationSteps));

@@ -92,6 +92,18 @@ TEST(CrackDictionary, ErrorsNameFileLineAndKeyword) {
     EXPECT_EQ(errorOf("clampFactor 0.5;"), "crackDict: line 1: keyword 'clampFactor': must be 0 (no clamp) or >= 1");
     EXPECT_EQ(errorOf("splitsPerIteration 0;"), "crackDict: line 1: keyword 'splitsPerIteration': must be >= 1");
     EXPECT_NO_THROW(readParameters(Dictionary::parse("clampFactor 0; // no clamp", "d")));
+    EXPECT_EQ(errorOf("toughness 0.1;\ntensileStrength 1e5;"),
+              "crackDict: line 2: keyword 'tensileStrength': give either tensileStrength [Pa] or toughness [N/m], not both");
+    EXPECT_EQ(errorOf("tensileStrength 0;"), "crackDict: line 1: keyword 'tensileStrength': must be > 0");
+    EXPECT_EQ(errorOf("stressShadow -1;"), "crackDict: line 1: keyword 'stressShadow': must be > 0");
+}
+
+TEST(CrackDictionary, PhysicalUnits) {
+    const CrackParameters p = readParameters(Dictionary::parse("tensileStrength 2e5; stressShadow 0.3;", "d"));
+    EXPECT_EQ(p.tensileStrength, 2e5);
+    EXPECT_EQ(p.stressShadow, 0.3);
+    EXPECT_EQ(p.relaxationSteps, 0);  // the thesis relaxation works in element units: off unless asked for
+    EXPECT_EQ(readParameters(Dictionary::parse("tensileStrength 2e5; relaxationSteps 2;", "d")).relaxationSteps, 2);
 }
 
 TEST(CrackDictionary, MissingFileIsAnError) {

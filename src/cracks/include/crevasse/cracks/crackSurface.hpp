@@ -108,6 +108,12 @@ public:
     const ElementOperator& elementOperator(int t) const { return ops_[t]; }
     Mat3 separationTensor(int v) const;               // zeta at node v, with a tip's boost
     double toughness(int v) const { return toughness_[v]; }
+    // h_i [m]: the v+ a unit uniaxial stress gives the node as it was made, averaged over
+    // the stress directions in its tangent plane (about the mesh spacing).
+    double spacing(int v) const { return spacing_[v]; }
+    // The node's failure threshold for the failure direction `direction` (toughness, or in
+    // physical units sigma_t x the node's response to a unit uniaxial stress along it).
+    double threshold(int v, const Vec3& direction) const;
     double kappaMax() const { return kappaMax_; }
     bool isCrackEdge(int a, int b) const { return crackEdges_.count(EdgeKey(a, b)) > 0; }
     // Crack edges by current vertex ids with their (merged, renumbered) crack id, sorted.
@@ -140,16 +146,32 @@ private:
         double value;
         int vertex;
         std::uint32_t version;
-        bool operator<(const QueueEntry& o) const {  // max-heap on value, then lower vertex
+        int rank = 0;  // 1: a crack tip in physical units, split before any other node
+        bool operator<(const QueueEntry& o) const {  // max-heap on rank, value, then lower vertex
+            if (rank != o.rank) return rank < o.rank;
             return value < o.value || (value == o.value && vertex > o.vertex);
         }
     };
+    int queueRank(int v) const { return params_.stressShadow > 0.0 && tips_.count(v) ? 1 : 0; }
 
     // Set-up.
     void validateInput(const TriangleMesh& input) const;
     void setInitialStress(const TriangleMesh& input);
     void updateElement(int t);
-    double drawToughness();
+    double drawVariation();
+    // v+ of node v under a unit uniaxial stress along its kResponseDirections tangent
+    // directions (its star as it is now); sets response_, responseAxis_, spacing_, toughness_.
+    void setResponse(int v, double variation);
+    void copyResponse(int from);
+    // Stress shadow of the crack edge (a, b): the traction across it is relieved in the
+    // elements beside it by exp(-x/L); corners of changed elements go to `touched`.
+    void shadowAcross(int a, int b, std::vector<int>* touched);
+    void shadowAllCrackEdges();
+    // Shadows of crack edges that end at a tip wait until the tip has moved on (split or
+    // been joined), or the run ends: a running crack's tip is not in its own shadow.
+    void flushShadows(bool all, std::vector<int>* touched);
+    void flushTip(int tip, std::vector<int>* touched);
+    void addToShadowGrid(int t);
 
     // Failure.
     Mat3 rawSeparation(int v) const;
@@ -173,6 +195,25 @@ private:
     std::vector<Vec3> points_;
     std::vector<int> origin_;
     std::vector<double> toughness_;
+    std::vector<double> spacing_;  // h_i [m], carried to copies
+    static constexpr int kResponseDirections = 12;  // every 15 degrees over 180
+    std::vector<double> response_;      // kResponseDirections per node [m]
+    std::vector<Vec3> responseAxis_;    // the tangent direction of angle 0
+    std::vector<Vec3> responseNormal_;  // the node's normal when it was made
+    std::vector<double> variation_;     // 1 + v (2u - 1)
+    // Element centroids bucketed on a grid of the shadow's reach (stressShadow > 0); an
+    // element may be listed in a cell it has left (queries check the real centroid).
+    double shadowCell_ = 0.0;
+    std::unordered_map<long long, std::vector<int>> shadowGrid_;
+    std::vector<std::uint32_t> shadowStamp_;
+    std::uint32_t shadowVisit_ = 0;
+    std::vector<std::array<int, 3>> pendingShadows_;  // (tip, a, b)
+    // Per element: the stress without shadow (frame), and the nearest crack edge's distance
+    // and in-plane normal (world) that shadow it.
+    std::vector<Vec3> unshadowed_;
+    std::vector<double> shadowDistance_;
+    std::vector<Vec3> shadowNormal_;
+    void applyShadow(int t);
     std::vector<Triangle> tris_;
     std::vector<int> parent_;  // input triangle each triangle descends from
     std::vector<ElementFrame> frames_;

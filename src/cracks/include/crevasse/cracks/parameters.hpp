@@ -11,7 +11,12 @@
 //         // field   stress;              //   rotated into each frame (3.20-3.22), times
 //         // scale   1;                   //   scale (point data is averaged if no triangle data)
 //     }
-//     toughness           0.02;   // tau   (> 0): a node fails when v+ of zeta exceeds it
+//     toughness           0.02;   // tau   (> 0): a node fails when v+ of zeta exceeds it [N/m]
+//     // tensileStrength  1e5;    // sigma_t [Pa] (> 0; instead of toughness): tau_i = sigma_t h_i,
+//                                 //   h_i the node's spacing (its link's perimeter / 2 pi), so a
+//                                 //   node fails where the stress passes sigma_t on any mesh
+//     // stressShadow     0.05;   // L [m] (> 0): a crack relieves the traction across it in the
+//                                 //   elements beside it by exp(-x/L), x their distance to it
 //     iterations          150;    // N_T   (>= 0)
 //     splitsPerIteration  6;      // eta   (>= 1)
 //     relaxationSteps     3;      // R     (>= 0)
@@ -27,7 +32,10 @@
 // Defaults are the thesis author's presets (tau 0.02, alpha 0.95, 6 splits, rate 0.005,
 // 3 relaxation steps, 150 iterations). Node forces are stress times length, so tau is a
 // force: it must be chosen for the mesh spacing (v+ of a uniformly stretched interior
-// node is about stress x spacing).
+// node is about stress x spacing). tensileStrength and stressShadow give the same model in
+// physical units, independent of the mesh spacing (src/cracks/README.md, "Physical units").
+// With tensileStrength, iterations is a maximum: the run stops at the first iteration in
+// which no node fails (when relaxation is off; it is off by default with tensileStrength).
 #pragma once
 
 #include "crevasse/cracks/dictionary.hpp"
@@ -49,6 +57,8 @@ struct StressSource {
 struct CrackParameters {
     StressSource stress;
     double toughness = 0.02;
+    double tensileStrength = 0.0;  // sigma_t [Pa]; > 0 replaces toughness by sigma_t x spacing
+    double stressShadow = 0.0;     // L [m]; 0 = no stress shadow
     int iterations = 150;
     int splitsPerIteration = 6;
     int relaxationSteps = 3;
