@@ -1,5 +1,6 @@
 #include "crevasse/cracks/crackSurface.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -15,8 +16,8 @@ namespace crevasse::cracks {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// The stress shadow is cut off where exp(-x/L) < 1e-3.
-constexpr double kShadowReach = 6.9;
+// The stress shadow is cut off where exp(-x/L) < 1 %.
+constexpr double kShadowReach = 4.6;
 
 Mat2 unpack(const Vec3& s) {
     Mat2 m;
@@ -68,7 +69,7 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     for (int t = 0; t < nT; ++t)
         for (int c : tris_[t]) vertexTris_[c].push_back(t);
     std::vector<double> variation(nP);
-    for (int v = 0; v < nP; ++v) variation[v] = drawVariation();
+    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(points_[v]);
 
     for (const auto& [name, field] : input.pointData) {
         if (field.values.size() != std::size_t(nP) * field.components()) continue;
@@ -112,12 +113,44 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
         for (int t = 0; t < nT; ++t) addToShadowGrid(t);
         unshadowed_ = sigma_;
         shadowDistance_.assign(nT, 1e300);
-        shadowNormal_.assign(nT, Vec3::Zero());
+        shadowDirections_.assign(nT, Mat2::Zero());
     }
 }
 
-double CrackSurface::drawVariation() {
-    const double u = uniform01(rng_);
+namespace {
+
+// Uniform in [0, 1) for a lattice point (splitmix64 of seed and the indices).
+double latticeUniform(std::uint64_t seed, long long i, long long j, long long k) {
+    std::uint64_t z = seed ^ (std::uint64_t(i) * 0x9E3779B97F4A7C15ULL) ^ (std::uint64_t(j) * 0xC2B2AE3D27D4EB4FULL) ^
+                      (std::uint64_t(k) * 0x165667B19E3779F9ULL);
+    z += 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return double(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+}  // namespace
+
+double CrackSurface::drawVariation(const Vec3& x) {
+    double u;
+    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) {
+        // Physical units: the strength's scatter is a field of the material, not of the mesh
+        // nodes (a node per draw would make the weakest node of a finer mesh weaker): uniform
+        // values on a lattice of spacing L, trilinearly interpolated at the node.
+        const double h = params_.stressShadow;
+        const Vec3 g = x / h;
+        const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
+        const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
+        u = 0.0;
+        for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+                for (int c = 0; c < 2; ++c)
+                    u += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) *
+                         latticeUniform(params_.seed, i + a, j + b, k + c);
+    } else {
+        u = uniform01(rng_);
+    }
     return 1.0 + params_.toughnessVariation * (2.0 * u - 1.0);
 }
 
@@ -206,13 +239,14 @@ void CrackSurface::addToShadowGrid(int t) {
     shadowGrid_[(i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL)].push_back(t);
 }
 
-void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched) {
+void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool arrestedAtB) {
     // Shear lag in a brittle layer (Hutchinson & Suo 1992): beside a straight crack the
     // traction across it, sigma_nn and sigma_nt, recovers as 1 - exp(-x/L) with the distance
     // x; sigma_tt along the crack is untouched, and a crack in compression carries its
-    // normal stress. An element is shadowed by its nearest crack edge among those its
-    // centroid projects onto (a distance, so the same in metres on any mesh; beyond a tip
-    // nothing is shadowed).
+    // normal stress. An element is shadowed by its nearest crack edge: one its centroid
+    // projects onto, or an end of one seen within 45 degrees of the edge's normal (so the
+    // wedges outside the kinks of a crack are covered; ahead of a crack nothing is). That is
+    // a distance in metres, the same on any mesh.
     const double L = params_.stressShadow;
     const Vec3 P = points_[a], d = points_[b] - points_[a];
     const double len2 = d.squaredNorm();
@@ -238,14 +272,33 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched) {
                     shadowStamp_[t] = shadowVisit_;
                     const Vec3 r = frames_[t].centroid - P;
                     const double along = r.dot(d) / len2;
-                    if (!(along >= 0.0 && along < 1.0)) continue;
-                    const double x = (r - along * d).norm();
-                    if (x > reach) continue;
-                    if (!(x < shadowDistance_[t])) continue;
-                    shadowDistance_[t] = x;
-                    shadowNormal_[t] = n;
+                    // The crack's direction near the element: the edges' normals averaged with
+                    // weights length x exp(-distance / (L/4)), so that the zigzag of a crack
+                    // along mesh edges does not tilt it.
+                    const double nearestPoint = (r - std::clamp(along, 0.0, 1.0) * d).norm();
+                    const Vec2 nl(n.dot(frames_[t].u), n.dot(frames_[t].v));
+                    const double weight = std::sqrt(len2) * std::exp(-4.0 * nearestPoint / L);
+                    shadowDirections_[t] += weight * nl * nl.transpose();
+                    double x;
+                    if (along >= 0.0 && along < 1.0) {
+                        x = (r - along * d).norm();
+                    } else {
+                        // Beyond an end: seen from it within 45 degrees of the crack normal (this
+                        // fills the wedge outside a kink; straight ahead of a crack nothing).
+                        const Vec3 e = along < 0.0 ? r : Vec3(r - d);
+                        x = e.norm();
+                        // An arrested tip (b) shadows all around it: the next crack along the
+                        // same line starts a shadow length away, not at the next node.
+                        const bool allAround = arrestedAtB && along >= 1.0;
+                        if (!allAround && !(std::abs(e.dot(d)) < std::sqrt(0.5) * x * std::sqrt(len2))) x = 1e300;
+                    }
+                    if (x > reach) x = 1e300;
+                    if (x < shadowDistance_[t]) shadowDistance_[t] = x;
+                    if (!(shadowDistance_[t] < 1e300)) continue;
+                    const Vec3 before = sigma_[t];
                     applyShadow(t);
-                    if (touched)
+                    // Only a real change sends the corners back to the queue.
+                    if (touched && (sigma_[t] - before).norm() > 1e-6 * unshadowed_[t].norm())
                         for (int c : tris_[t]) touched->push_back(c);
                 }
             }
@@ -254,9 +307,9 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched) {
 void CrackSurface::applyShadow(int t) {
     const Mat2 s = unpack(unshadowed_[t]);
     sigma_[t] = unshadowed_[t];
-    Vec2 nl(shadowNormal_[t].dot(frames_[t].u), shadowNormal_[t].dot(frames_[t].v));
-    if (!(nl.norm() > 0.5)) return;  // an element turned away from the crack
-    nl.normalize();
+    const Eigen::SelfAdjointEigenSolver<Mat2> directions(shadowDirections_[t]);
+    const Vec2 nl = directions.eigenvectors().col(1);
+    if (!(directions.eigenvalues()(1) > 0.0)) return;
     const Vec2 tl(-nl.y(), nl.x());
     const double snn = nl.dot(s * nl), snt = nl.dot(s * tl);
     if (!(snn > 0.0)) return;
@@ -269,7 +322,7 @@ void CrackSurface::flushShadows(bool all, std::vector<int>* touched) {
     std::vector<std::array<int, 3>> waiting;
     for (const auto& p : pendingShadows_) {
         if (!all && tips_.count(p[0])) waiting.push_back(p);
-        else shadowAcross(p[1], p[2], touched);
+        else shadowAcross(p[1], p[2], touched, tips_.count(p[0]) > 0);
     }
     pendingShadows_ = std::move(waiting);
 }
@@ -278,7 +331,7 @@ void CrackSurface::flushTip(int tip, std::vector<int>* touched) {
     std::vector<std::array<int, 3>> waiting;
     for (const auto& p : pendingShadows_) {
         if (p[0] != tip) waiting.push_back(p);
-        else shadowAcross(p[1], p[2], touched);
+        else shadowAcross(p[1], p[2], touched, true);
     }
     pendingShadows_ = std::move(waiting);
 }
@@ -293,7 +346,7 @@ void CrackSurface::shadowAllCrackEdges() {
     for (const EdgeKey& key : keys) {
         const int a = origin_[key.a], b = origin_[key.b];
         if (!done.insert({std::min(a, b), std::max(a, b)}).second) continue;
-        shadowAcross(key.a, key.b, nullptr);
+        shadowAcross(key.a, key.b, nullptr, false);
     }
 }
 
@@ -804,7 +857,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
     const int q = int(points_.size());
     points_.push_back((1.0 - lambda) * points_[a] + lambda * points_[b]);
     origin_.push_back(q);
-    const double variation = drawVariation();
+    const double variation = drawVariation((1.0 - lambda) * points_[a] + lambda * points_[b]);
     version_.push_back(0);
     vertexTris_.emplace_back();
     for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
@@ -826,6 +879,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
         const Mat2 parentStress = stress(t);
         const bool shadows = shadowCell_ > 0.0;
         const Mat2 parentUnshadowed = shadows ? unpack(unshadowed_[t]) : Mat2::Zero();
+        const Mat2 parentDirections = shadows ? shadowDirections_[t] : Mat2::Zero();
         const int t2 = int(tris_.size());
         tris_[t] = {e0, q, o};
         tris_.push_back({q, e1, o});
@@ -841,9 +895,10 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
                 if (child == t2) {
                     unshadowed_.emplace_back();
                     shadowDistance_.push_back(shadowDistance_[t]);
-                    shadowNormal_.push_back(shadowNormal_[t]);
+                    shadowDirections_.push_back(Mat2::Zero());
                 }
                 unshadowed_[child] = pack(rotateIntoChild(parentUnshadowed, parentFrame, frames_[child]));
+                shadowDirections_[child] = rotateIntoChild(parentDirections, parentFrame, frames_[child]);
                 addToShadowGrid(child);
             }
         }

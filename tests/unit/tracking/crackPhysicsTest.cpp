@@ -130,6 +130,9 @@ Pattern crack(int vertices, const CrackParameters& params) {
     std::printf("  retile %.2f s, crack %.2f s, %d iterations\n", std::chrono::duration<double>(t1 - t0).count(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), c.statistics().iterations);
     const Pattern p = measure(c);
+    std::printf("  %5d vertices: %d splits, crack length per area %.3f 1/m, spacing %.4f m, %d polygons, "
+                "mean sides %.2f\n",
+                vertices, p.splits, p.lengthPerArea, p.spacingX, p.polygons, p.meanSides);
     return p;
 }
 
@@ -166,8 +169,11 @@ TEST(CrackPhysics, NodesFailAtTheTensileStrengthOnEveryResolution) {
     EXPECT_EQ(failing(fine, 1.1 * kStrength, raw), 0);
 }
 
-// NOT YET MET (disabled): at 2500 and 10000 vertices the pattern differs by about 20 % (the
-// fine mesh has more cracks: crack length per area 9.2 vs 11.5 1/m, spacing 0.110 vs 0.089 m).
+// NOT YET MET, so disabled: the fine mesh has 14-16 % more crack length per area and a
+// 12-14 % smaller spacing (seeds 1, 3, 7: 7.11-7.20 vs 8.15-8.26 1/m, 0.141 vs 0.121-0.123 m),
+// at the edge of the 15 % asked; the extra length is short cracks nucleated where the stress
+// between two cracks is just at sigma_t. Run with --gtest_also_run_disabled_tests (about 5 s
+// CPU).
 TEST(CrackPhysics, DISABLED_UniaxialPatternDoesNotDependOnTheResolution) {
     const CrackParameters params = physical(StressSource::Type::directional);
     const Pattern coarse = crack(2500, params), fine = crack(10000, params);
@@ -180,3 +186,4 @@ TEST(CrackPhysics, DISABLED_UniaxialPatternDoesNotDependOnTheResolution) {
     EXPECT_GT(coarse.spacingX, 0.8 * xMin);
     EXPECT_LT(coarse.spacingX, 2.5 * xMin);
 }
+

@@ -158,14 +158,14 @@ private:
     void validateInput(const TriangleMesh& input) const;
     void setInitialStress(const TriangleMesh& input);
     void updateElement(int t);
-    double drawVariation();
+    double drawVariation(const Vec3& x);  // 1 + v (2u - 1)
     // v+ of node v under a unit uniaxial stress along its kResponseDirections tangent
     // directions (its star as it is now); sets response_, responseAxis_, spacing_, toughness_.
     void setResponse(int v, double variation);
     void copyResponse(int from);
     // Stress shadow of the crack edge (a, b): the traction across it is relieved in the
     // elements beside it by exp(-x/L); corners of changed elements go to `touched`.
-    void shadowAcross(int a, int b, std::vector<int>* touched);
+    void shadowAcross(int a, int b, std::vector<int>* touched, bool arrestedAtB);
     void shadowAllCrackEdges();
     // Shadows of crack edges that end at a tip wait until the tip has moved on (split or
     // been joined), or the run ends: a running crack's tip is not in its own shadow.
@@ -209,10 +209,10 @@ private:
     std::uint32_t shadowVisit_ = 0;
     std::vector<std::array<int, 3>> pendingShadows_;  // (tip, a, b)
     // Per element: the stress without shadow (frame), and the nearest crack edge's distance
-    // and in-plane normal (world) that shadow it.
+    // and the crack directions near it.
     std::vector<Vec3> unshadowed_;
     std::vector<double> shadowDistance_;
-    std::vector<Vec3> shadowNormal_;
+    std::vector<Mat2> shadowDirections_;  // sum of weight n n^T (frame) of the crack edges near it
     void applyShadow(int t);
     std::vector<Triangle> tris_;
     std::vector<int> parent_;  // input triangle each triangle descends from
