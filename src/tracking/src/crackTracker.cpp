@@ -279,8 +279,11 @@ void CrackTracker::clearState() {
 std::string CrackTracker::describeSettings() const {
     const Settings& s = impl_->settings;
     std::ostringstream os;
-    os << "re-tile to " << s.retile.vertices << " vertices (seed " << s.retile.seed << "), cracks: toughness "
-       << s.cracks.toughness << ", " << s.cracks.iterations << " iterations x " << s.cracks.splitsPerIteration
+    os << "re-tile to " << s.retile.vertices << " vertices (seed " << s.retile.seed << "), cracks: ";
+    if (s.cracks.tensileStrength > 0.0) os << "tensile strength " << s.cracks.tensileStrength << " Pa";
+    else os << "toughness " << s.cracks.toughness;
+    if (s.cracks.stressShadow > 0.0) os << ", stress shadow " << s.cracks.stressShadow << " m";
+    os << ", " << s.cracks.iterations << " iterations x " << s.cracks.splitsPerIteration
        << " splits, stress "
        << (s.cracks.stress.type == cracks::StressSource::Type::field ? "field " + s.cracks.stress.fieldName
                                                                      : std::string("from the dictionary"))
