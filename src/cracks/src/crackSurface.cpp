@@ -170,6 +170,10 @@ void CrackSurface::setResponse(int v, double variation) {
         variation_.resize(v0 + 1, 1.0);
     }
     variation_[v] = variation;
+    if (!(params_.tensileStrength > 0.0)) {  // raw toughness: no response needed
+        toughness_[v] = params_.toughness * variation;
+        return;
+    }
     Vec3 N = Vec3::Zero();
     for (int t : vertexTris_[v]) N += frames_[t].area * frames_[t].n;
     N = N.norm() > 0 ? Vec3(N.normalized()) : Vec3::UnitZ();

@@ -109,7 +109,8 @@ public:
     Mat3 separationTensor(int v) const;               // zeta at node v, with a tip's boost
     double toughness(int v) const { return toughness_[v]; }
     // h_i [m]: the v+ a unit uniaxial stress gives the node as it was made, averaged over
-    // the stress directions in its tangent plane (about the mesh spacing).
+    // the stress directions in its tangent plane (about the mesh spacing); with
+    // tensileStrength only (0 otherwise).
     double spacing(int v) const { return spacing_[v]; }
     // The node's failure threshold for the failure direction `direction` (toughness, or in
     // physical units sigma_t x the node's response to a unit uniaxial stress along it).

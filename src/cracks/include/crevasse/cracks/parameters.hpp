@@ -35,7 +35,8 @@
 // node is about stress x spacing). tensileStrength and stressShadow give the same model in
 // physical units, independent of the mesh spacing (src/cracks/README.md, "Physical units").
 // With tensileStrength, iterations is a maximum: the run stops at the first iteration in
-// which no node fails (when relaxation is off; it is off by default with tensileStrength).
+// which no node fails (when relaxation is off; read from a dictionary, tensileStrength
+// turns relaxationSteps to 0 unless it is given).
 #pragma once
 
 #include "crevasse/cracks/dictionary.hpp"
