@@ -17,6 +17,16 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
+# Debian's VTK 9.1 or ParaView's own (./Allwmake passes VTK_DIR, see bin/crevasseVTK)
+find_package(VTK COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOCore IOXML REQUIRED)
+message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
+# The OpenFOAM side (etc/wmake/geometry) links the geometry libraries' VTK
+# libraries by these paths: the same VTK whatever its library names (-9.1, -pv5.11)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/vtkLibraries.mk CONTENT
+"CREVASSE_VTK_LIBS = -Wl,-rpath,$<TARGET_FILE_DIR:VTK::CommonCore> \
+$<TARGET_FILE:VTK::IOXML> $<TARGET_FILE:VTK::IOCore> $<TARGET_FILE:VTK::CommonExecutionModel> \
+$<TARGET_FILE:VTK::CommonDataModel> $<TARGET_FILE:VTK::CommonCore>
+")
 
 enable_testing()
 include(GoogleTest)
