@@ -1,7 +1,7 @@
 """Write a surfaceCracks fixture: a wavy height-field surface with straight cracks.
 
     fixture.py DIR [-nx 80] [-ny 40] [-times 0.5,1,1.5] [-emptyTimes 0.5] [-noCracksFileTimes 1]
-                   [-cracks 1] [-drift 0]
+                   [-cracks 1] [-drift 0] [-walls 0] [-crackWidth 0]
 
 DIR/postProcessing/surfaceCracks/ gets <time>/surface.vtp, <time>/cracks.vtp and the two
 .series files in the layout of issue 8. The surface is z = 0.03 sin(2 pi x) cos(pi y) on
@@ -11,6 +11,11 @@ DIR/postProcessing/surfaceCracks/ gets <time>/surface.vtp, <time>/cracks.vtp and
 crackDistance is the 3D distance to the nearest crack edge (a large value with no cracks).
 -drift DX moves
 frame i (surface and cracks) by i DX along x.
+-walls 1: DIR/constant/polyMesh is one hex cell x in [-0.5, 2.5], y in [-0.25, 1.25],
+z in [-0.3, 0.7] around the surface, with wall patches bed (z = -0.3), front (y = -0.25),
+back (y = 1.25) and ends (x = -0.5, 2.5) and a patch atmosphere (z = 0.7, not a wall).
+-crackWidth W: the cracks carry a cell array crackWidth = W [m] (and a point array
+crackWidth = W too with -crackWidth pW).
 -emptyTimes: the surface has no cells there (and no cracks); -noCracksFileTimes: no
 cracks.vtp there (and no entry in cracks.vtp.series). Prints one line per frame:
 "time cells crackCells halfLength".
@@ -154,6 +159,59 @@ def cracks(lines):
     return mesh
 
 
+WALL_BOX = (-0.5, 2.5, -0.25, 1.25, -0.3, 0.7)
+FOAM_HEADER = """FoamFile
+{{
+    version 2.0;
+    format ascii;
+    class {cls};
+    location "constant/polyMesh";
+    object {obj};
+}}
+"""
+
+
+def write_poly_mesh(root):
+    """One hex cell, its faces in the order of the boundary patches below."""
+    x0, x1, y0, y1, z0, z1 = WALL_BOX
+    points = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
+              (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
+    patches = [("bed", "wall", [(0, 3, 2, 1)]), ("front", "wall", [(0, 1, 5, 4)]),
+               ("back", "wall", [(3, 7, 6, 2)]), ("ends", "wall", [(0, 4, 7, 3), (1, 2, 6, 5)]),
+               ("atmosphere", "patch", [(4, 5, 6, 7)])]
+    faces = [f for _, _, fs in patches for f in fs]
+    mesh = os.path.join(root, "constant", "polyMesh")
+    os.makedirs(mesh, exist_ok=True)
+    os.makedirs(os.path.join(root, "system"), exist_ok=True)
+
+    def write_file(name, cls, body):
+        with open(os.path.join(mesh, name), "w") as stream:
+            stream.write(FOAM_HEADER.format(cls=cls, obj=name) + body)
+    write_file("points", "vectorField",
+               f"{len(points)}\n(\n" + "".join(f"({x:g} {y:g} {z:g})\n" for x, y, z in points) + ")\n")
+    write_file("faces", "faceList",
+               f"{len(faces)}\n(\n" + "".join(f"4({' '.join(map(str, f))})\n" for f in faces) + ")\n")
+    write_file("owner", "labelList", f"{len(faces)}\n(\n" + "0\n" * len(faces) + ")\n")
+    write_file("neighbour", "labelList", "0\n(\n)\n")
+    start, entries = 0, []
+    for name, kind, fs in patches:
+        entries.append(f"    {name}\n    {{\n        type {kind};\n"
+                       + ("        inGroups 1(wall);\n" if kind == "wall" else "")
+                       + f"        nFaces {len(fs)};\n        startFace {start};\n    }}\n")
+        start += len(fs)
+    write_file("boundary", "polyBoundaryMesh", f"{len(patches)}\n(\n" + "".join(entries) + ")\n")
+    with open(os.path.join(root, "system", "controlDict"), "w") as stream:
+        stream.write(FOAM_HEADER.format(cls="dictionary", obj="controlDict").replace('"constant/polyMesh"', "system")
+                     + "application rigidPlasticInterFoam;\nstartTime 0;\nendTime 1;\ndeltaT 1;\n"
+                       "writeControl timeStep;\nwriteInterval 1;\n")
+
+
+def add_crack_width(crack_mesh, width, on_points):
+    count = crack_mesh.GetNumberOfPoints() if on_points else crack_mesh.GetNumberOfCells()
+    data = crack_mesh.GetPointData() if on_points else crack_mesh.GetCellData()
+    data.AddArray(array(np.full(count, width, dtype=np.float64), "crackWidth"))
+
+
 def moved(polydata, dx):
     transform = vtk.vtkTransform()
     transform.Translate(dx, 0, 0)
@@ -172,7 +230,8 @@ def main(argv):
     if not argv:
         sys.exit(__doc__)
     options = {"-nx": "80", "-ny": "40", "-times": "0.5,1,1.5", "-emptyTimes": "",
-               "-noCracksFileTimes": "", "-cracks": "1", "-drift": "0"}
+               "-noCracksFileTimes": "", "-cracks": "1", "-drift": "0", "-walls": "0",
+               "-crackWidth": "0"}
     root, rest = argv[0], argv[1:]
     while rest:
         if rest[0] not in options or len(rest) < 2:
@@ -184,6 +243,10 @@ def main(argv):
     no_file = {float(t) for t in options["-noCracksFileTimes"].split(",") if t}
     out = os.path.join(root, "postProcessing", "surfaceCracks")
     os.makedirs(out, exist_ok=True)
+    if options["-walls"] != "0":
+        write_poly_mesh(root)
+    width_on_points = options["-crackWidth"].startswith("p")
+    crack_width = float(options["-crackWidth"].lstrip("p"))
     surfaces, crack_files = [], []
     for frame, time in enumerate(times):
         name = time_name(time)
@@ -192,6 +255,8 @@ def main(argv):
         lines = [] if time in empty else crack_lines(int(options["-cracks"]), half_length)
         mesh = empty_surface() if time in empty else surface(int(options["-nx"]), int(options["-ny"]), lines)
         crack_mesh = cracks(lines)
+        if crack_width > 0:
+            add_crack_width(crack_mesh, crack_width, width_on_points)
         shift = frame * float(options["-drift"])
         if shift:
             mesh, crack_mesh = moved(mesh, shift), moved(crack_mesh, shift)
