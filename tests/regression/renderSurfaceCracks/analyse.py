@@ -3,6 +3,9 @@
     analyse.py top PNG HALF_LENGTH [rim]   top view of the fixture with one crack along y = 0.5
     analyse.py pixels PNG                   prints "surface dark spread" counts
     analyse.py box PNG                      prints the surface's rectangle "left right top bottom"
+    analyse.py walls PNG                    prints "wall background" fractions of the image
+    analyse.py band PNG                     prints the crack's thickness in px (top view, one
+                                            crack along x: the median over its middle half)
 
 Pixel classes: background = the colour of the bottom-right corner (within 3 levels);
 surface = not background, luminance > 150; crack = luminance < 60.
@@ -93,6 +96,30 @@ def top(path, half_length, rim):
             fail("no dark rim beside the crack")
 
 
+BACKGROUND = np.array([0.32, 0.34, 0.43]) * 255     # renderSurfaceCracks's background
+
+
+def walls(path):
+    """Wall pixels: the walls' brown (0.55 0.47 0.38, shaded): red > green > blue by more
+    than 8 levels each, which the grey surface, the blue-grey background and the black
+    cracks are not."""
+    rgb = read_png(path)
+    r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
+    wall = (r > g + 8) & (g > b + 8)
+    background = np.all(np.abs(rgb - BACKGROUND) <= 3, axis=2)
+    print(f"{wall.mean():.4f} {background.mean():.4f}")
+
+
+def band(path):
+    rgb = read_png(path)
+    background, surface, crack, luminance = classes(rgb)
+    cols = np.nonzero(crack.any(axis=0))[0]
+    if len(cols) == 0:
+        fail("no crack pixels")
+    middle = cols[len(cols) // 4: 3 * len(cols) // 4]
+    print(f"{np.median(crack[:, middle].sum(axis=0)):.1f}")
+
+
 def pixels(path):
     rgb = read_png(path)
     background, surface, crack, luminance = classes(rgb)
@@ -107,6 +134,10 @@ if __name__ == "__main__":
     elif len(sys.argv) == 3 and sys.argv[1] == "box":
         background, surface, crack, luminance = classes(read_png(sys.argv[2]))
         print(*surface_box(surface, crack))
+    elif len(sys.argv) == 3 and sys.argv[1] == "walls":
+        walls(sys.argv[2])
+    elif len(sys.argv) == 3 and sys.argv[1] == "band":
+        band(sys.argv[2])
     elif len(sys.argv) == 3 and sys.argv[1] == "pixels":
         pixels(sys.argv[2])
     else:
