@@ -123,7 +123,7 @@ def show_walls(simple, case, view, walls):
     display.DiffuseColor = WALL_COLOUR
     display.Ambient = 0.3
     display.Diffuse = 0.7
-    display.FrontfaceCulling = 1
+    display.BackfaceRepresentation = "Cull Frontface"
     return display
 
 
@@ -209,7 +209,10 @@ def run(case, view_name, argv):
         simple.ColorBy(von_mises, ("CELLS", "vonMisesStress"))
         stress_lut = simple.GetColorTransferFunction("vonMisesStress")
         stress_lut.ApplyPreset("Viridis (matplotlib)", True)
-        von_mises.RescaleTransferFunctionToDataRangeOverTime()
+        try:
+            von_mises.RescaleTransferFunctionToDataRangeOverTime()
+        except AttributeError:
+            von_mises.RescaleTransferFunctionToDataRange(True)
         von_mises.SetScalarBarVisibility(right, True)
         for v in views:
             if cracks is not None:
