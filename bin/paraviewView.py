@@ -3,7 +3,7 @@
 Each tutorial's view.py calls main() with its folder and the view of its video:
 
     pvpython view.py                          a window with the view (and crevasse.pvsm)
-    xvfb-run -a pvbatch view.py -screenshot view.png [-size 1280x720] [-time T]
+    xvfb-run -a pvbatch view.py --screenshot view.png [--size 1280x720] [--time T] [--state F]
                                               headless: one image of the layout
     paraview --state=crevasse.pvsm            the state it saved, in the GUI
 
@@ -49,12 +49,19 @@ class ViewError(Exception):
 
 def parse(argv):
     options = {"screenshot": None, "size": "1280x720", "time": None, "state": "crevasse.pvsm"}
-    args = list(argv)
+    args = []
+    for arg in argv:
+        # key=value, for pvbatch --displays=... view.py screenshot=F (pvbatch hands options
+        # after its own to Python then); pvpython passes -screenshot on as --screenshot
+        if not arg.startswith("-") and "=" in arg:
+            args += ["--" + arg.split("=", 1)[0], arg.split("=", 1)[1]]
+        elif arg != "--":
+            args.append(arg)
     while args:
         arg = args.pop(0)
         key = arg.lstrip("-")
         if not arg.startswith("-") or key not in options:
-            raise ViewError(f"unknown option {arg} (options: -screenshot FILE -size WxH -time T -state FILE)")
+            raise ViewError(f"unknown option {arg} (options: --screenshot FILE --size WxH --time T --state FILE)")
         if not args:
             raise ViewError(f"option {arg} needs a value")
         options[key] = args.pop(0)

@@ -309,8 +309,10 @@ std::string writeVtp(const TriangleMesh& mesh, bool binary, const std::string& n
     writer->WriteToOutputStringOn();
     writer->SetHeaderTypeToUInt64();
     if (binary) {
-        writer->SetDataModeToAppended();
-        writer->EncodeAppendedDataOff();
+        // Inline binary (base64 per array, zlib-compressed), not raw appended data:
+        // ParaView 5.11's XML reader on Debian 12 (with expat's reparse deferral, a
+        // security update) cannot parse appended data; inline arrays read in both VTKs.
+        writer->SetDataModeToBinary();
     } else {
         writer->SetDataModeToAscii();
     }

@@ -55,6 +55,7 @@ def cell_array(connectivity, points_per_cell):
 
 def write(polydata, path):
     writer = vtk.vtkXMLPolyDataWriter()
+    writer.SetDataModeToBinary()    # inline arrays: ParaView 5.11's reader on Debian 12 cannot parse appended ones
     writer.SetFileName(path)
     writer.SetInputData(polydata)
     if not writer.Write():

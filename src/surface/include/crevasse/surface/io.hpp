@@ -57,7 +57,7 @@ MeshFormat meshFormatOf(const std::string& path);
 
 struct MeshWriteOptions {
     // STL and PLY: binary (little endian) when true, ASCII when false.
-    // VTP: appended binary data (zlib-compressed) when true, ASCII data arrays when false.
+    // VTP: inline binary data arrays (base64, zlib-compressed) when true, ASCII when false.
     // OFF and OBJ are always ASCII.
     bool binary = true;
 };
