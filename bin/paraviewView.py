@@ -125,7 +125,7 @@ def foam_reader(simple, case, regions):
 
 def show_walls(simple, case, view, walls):
     display = simple.Show(walls, view)
-    simple.ColorBy(display, None)
+    display.ColorArrayName = ['POINTS', '']
     display.AmbientColor = WALL_COLOUR
     display.DiffuseColor = WALL_COLOUR
     display.Ambient = 0.3
@@ -224,7 +224,7 @@ def run(case, view_name, argv):
         for v in views:
             if cracks is not None:
                 lines = simple.Show(cracks, v)
-                simple.ColorBy(lines, None)
+                lines.ColorArrayName = ['POINTS', '']
                 lines.AmbientColor = CRACK_COLOUR
                 lines.DiffuseColor = CRACK_COLOUR
                 lines.LineWidth = 3
