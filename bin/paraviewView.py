@@ -3,7 +3,7 @@
 Each tutorial's view.py calls main() with its folder and the view of its video:
 
     pvpython view.py                          a window with the view (and crevasse.pvsm)
-    xvfb-run -a pvbatch view.py --screenshot view.png [--size 1280x720] [--time T] [--state F]
+    xvfb-run -a -s -noreset pvbatch view.py --screenshot view.png [--size 1280x720] [--time T] [--state F]
                                               headless: one image of the layout
     paraview --state=crevasse.pvsm            the state it saved, in the GUI
 

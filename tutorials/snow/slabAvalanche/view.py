@@ -2,7 +2,7 @@
 
     pvpython view.py                                     a window; also writes crevasse.pvsm
     paraview --state=crevasse.pvsm                       that state in the ParaView GUI
-    xvfb-run -a pvbatch view.py --screenshot view.png     headless, one image
+    xvfb-run -a -s -noreset pvbatch view.py --screenshot view.png     headless, one image
 
 See bin/paraviewView.py for what it shows (fields, walls, surface and cracks).
 """
