@@ -80,6 +80,14 @@ int main(int argc, char *argv[])
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+    // A run that starts at its end time takes no step, and Time then never
+    // reads the function objects: read them anyway, so that their start-up
+    // checks (a crack state older than the start time) still stop it
+    if (runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue())
+    {
+        runTime.functionObjects().start();
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
