@@ -635,6 +635,12 @@ void Foam::rigidRegions::project
     }
     syncTools::swapBoundaryFaceList(mesh_, neighbourBody);
 
+    // The divergence the pressure solve left, at its own tolerance: the
+    // potential below corrects only what the rigid fluxes add to it, so its
+    // right-hand side is exactly zero away from the bodies and its
+    // tolerance measures the projection, not the pressure solve's residual
+    const volScalarField divPressureSolve(fvc::div(phi));
+
     // 1. Every face of a rigid cell carries the flux of its body's motion.
     //    Rigid motion is divergence free, so the rigid cells keep their
     //    volume; the faces that carry it are closed to the correction below.
@@ -698,8 +704,10 @@ void Foam::rigidRegions::project
     }
 
     // 2. A velocity potential makes the flux divergence free in the other
-    //    cells again: laplacian(open, phiR) = div(phi), with phiR = 0 in the
-    //    rigid cells (whose faces are closed) and where p_rgh is fixed
+    //    cells again: laplacian(open, phiR) = div(phi) - div(phi_p), the
+    //    divergence step 1 added to what the pressure solve left (phi_p),
+    //    with phiR = 0 in the rigid cells (whose faces are closed) and where
+    //    p_rgh is fixed
     const volScalarField& p_rgh = mesh_.lookupObject<volScalarField>("p_rgh");
     wordList potentialTypes
     (
@@ -721,13 +729,15 @@ void Foam::rigidRegions::project
         potentialTypes
     );
 
-    fvScalarMatrix phiREqn(fvm::laplacian(open, phiR) == fvc::div(phi));
+    fvScalarMatrix phiREqn
+    (
+        fvm::laplacian(open, phiR) == fvc::div(phi) - divPressureSolve
+    );
 
     // Fixed at zero: the rigid cells, and one cell of every region of other
     // cells that is closed all round (a pocket between bodies and walls,
     // with no face where the potential is fixed), whose potential is
-    // otherwise determined only up to a constant. A cell with no open face
-    // gets a diagonal of the Laplacian's sign first.
+    // otherwise determined only up to a constant.
     boolList anchored(nRegions, false);
     forAll(phiR.boundaryField(), patchi)
     {
@@ -756,6 +766,17 @@ void Foam::rigidRegions::project
     Pstream::listCombineGather(firstCell, minEqOp<label>());
     Pstream::listCombineScatter(firstCell);
 
+    // A cell with no open face (every rigid cell) has no equation: it gets
+    // a diagonal of the Laplacian's sign, a millionth of what its faces
+    // would give it open. Not 1: multigrid sums the fine diagonals into its
+    // coarse cells, and a rigid cell's made-up diagonal of the size of a
+    // real one pins the coarse corrections of the open cells next to it
+    // (GAMG then stalled at its iteration limit, residual 1e-2, while PCG
+    // converged in 80 iterations on the same system)
+    const scalarField openDiag
+    (
+        fvc::surfaceSum(mesh_.magSf()*mesh_.deltaCoeffs())().primitiveField()
+    );
     scalarField& diag = phiREqn.diag();
     labelList fixedCells(mesh_.nCells());
     label nFixed = 0;
@@ -772,7 +793,7 @@ void Foam::rigidRegions::project
             fixedCells[nFixed++] = celli;
             if (diag[celli] == 0)
             {
-                diag[celli] = -1;
+                diag[celli] = -1e-6*openDiag[celli];
             }
         }
     }
@@ -910,7 +931,10 @@ void Foam::rigidRegions::correct
     bodies_ = body();
     sumBodies(cellBody, Ufree, rho, p);
     solveBodies();
-    project(cellBody, cellRegion, nRegions, U, phi);
+    if (nBodies > 0)
+    {
+        project(cellBody, cellRegion, nRegions, U, phi);
+    }
 
     scalarField& id = rigidBody_.primitiveFieldRef();
     forAll(cellBody, celli)
