@@ -21,13 +21,16 @@ PREVIOUS and NEXT are the cracks (line cells, e.g. postProcessing/surfaceCracks/
 cracks.vtp) of two consecutive frames, SURFACE the surface of the NEXT frame. The crack
 points of PREVIOUS are moved by DT times their point field U (default DT 0: not moved);
 prints the fraction of the PREVIOUS crack length that lies within K (default 2) mean edge
-lengths of SURFACE from a crack of NEXT:
+lengths of SURFACE from a crack of NEXT (the persistence, or recall), and the fraction of
+the NEXT crack length that lies that close to a moved crack of PREVIOUS (the precision:
+new cracks lower it):
 
-    persistence <fraction> previousLength <L> nextLength <L> distance <d>
+    persistence <recall> previousLength <L> nextLength <L> distance <d> precision <p>
 
 PREVIOUS without crack line cells has no persistence: an error, unless -allowEmpty is
-given (then <fraction> is printed as "none"). A DT > 0 needs the point field U (vector)
-on PREVIOUS. Errors: "Error: <file>: <what>" on stderr, exit code 1.
+given (then <recall> is printed as "none"); so is <p> when NEXT has no crack line cells.
+A DT > 0 needs the point field U (vector) on PREVIOUS. Errors: "Error: <file>: <what>"
+on stderr, exit code 1.
 )";
 
 [[noreturn]] void usageError(const std::string& what) {
@@ -97,11 +100,11 @@ int main(int argc, char** argv) {
         if (dt > 0 && !previous.lines.empty() && (u == previous.pointData.end() || u->second.kind != FieldKind::vector))
             throw std::runtime_error("-dt " + std::to_string(dt) + " moves the crack points with the point field U, "
                                      "but there is no vector point field U");
-        std::cout << "persistence ";
-        if (previous.lines.empty()) std::cout << "none";
-        else std::cout << tracking::persistentCrackFraction(previous, next, dt, distance);
-        std::cout << " previousLength " << lineLength(previous) << " nextLength "
-                  << lineLength(next) << " distance " << distance << "\n";
+        const tracking::CrackLengthMatch match = tracking::matchCrackLength(previous, next, dt, distance);
+        auto fraction = [](double f) { return std::isnan(f) ? std::string("none") : std::to_string(f); };
+        std::cout << "persistence " << fraction(match.recall) << " previousLength " << lineLength(previous)
+                  << " nextLength " << lineLength(next) << " distance " << distance << " precision "
+                  << fraction(match.precision) << "\n";
     } catch (const std::bad_alloc&) {
         std::cerr << "Error: " << context << ": not enough memory\n";
         return 1;

@@ -17,6 +17,8 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <iomanip>
+#include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -35,10 +37,25 @@ namespace functionObjects
 namespace
 {
 
-// Seconds to the millisecond, for the log
-inline Foam::scalar ms(const Foam::scalar seconds)
+// A fraction for the log, "none" where it is undefined (NaN)
+std::string fraction(const double f)
 {
-    return std::round(1e3*seconds)/1e3;
+    if (std::isnan(f))
+    {
+        return "none";
+    }
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(4) << f;
+    return os.str();
+}
+
+// Seconds to the millisecond, for the log: "0.015", never the binary
+// neighbour "0.014999999999999999" that a rounded double prints as
+std::string ms(const Foam::scalar seconds)
+{
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(3) << seconds;
+    return os.str();
 }
 
 } // End anonymous namespace
@@ -760,6 +777,9 @@ void Foam::functionObjects::surfaceCracks::finishFrame()
         << " (edges restored by flips " << stats.restoredEdges
         << ", along paths " << stats.reroutedEdges
         << ", missing " << stats.missingEdges << ")" << nl
+        << "    against the previous frame's cracks moved with the flow: recall "
+        << fraction(stats.recall).c_str() << ", precision "
+        << fraction(stats.precision).c_str() << nl
         << "    grown: " << stats.splits << " splits, " << stats.cracks
         << " cracks, length " << stats.crackLength << nl
         << "    surface: " << label(frame.surface.triangles.size())
@@ -791,7 +811,7 @@ void Foam::functionObjects::surfaceCracks::finishFrame()
     );
     auto both = [](const Pair<scalar>& s)
     {
-        return Foam::name(ms(s.first())) + '/' + Foam::name(ms(s.second()));
+        return ms(s.first()) + '/' + ms(s.second());
     };
     auto sum = [](std::initializer_list<Pair<scalar>> parts)
     {

@@ -436,6 +436,21 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
                            std::to_string(m.time) + ")");
     stats.previousLength = m.hasState ? crackSetLength(m.cracks) : 0.0;
     stats.trackedPoints = m.hasState ? int(m.cracks.points.size()) : 0;
+    stats.recall = stats.precision = std::numeric_limits<double>::quiet_NaN();
+    // The previous cracks as line cells with their velocity, for matchCrackLength below
+    TriangleMesh previousLines;
+    if (m.hasState) {
+        previousLines.points = m.cracks.points;
+        for (const CrackSet::Edge& e : m.cracks.edges) previousLines.lines.push_back({e.a, e.b});
+        if (m.velocity.size() == m.cracks.points.size()) {
+            Field u = makeField(FieldKind::vector, m.velocity.size());
+            for (std::size_t i = 0; i < m.velocity.size(); ++i)
+                for (int k = 0; k < 3; ++k) u.values[3 * i + k] = m.velocity[i][k];
+            previousLines.pointData["U"] = std::move(u);
+        }
+    }
+    const bool hadState = m.hasState;
+    const double previousTime = m.advectedTime;
     if (surface.empty()) {
         stats.lostPoints = stats.trackedPoints;
         dropAllCracks(time);
@@ -479,6 +494,12 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     // The state for the next frame: the crack set and the velocity at its points.
     keepState(cut, retiled.mesh, time);
     stats.crackLength = crackSetLength(m.cracks);
+    if (hadState) {
+        const CrackLengthMatch match =
+            matchCrackLength(previousLines, frame.cracks, time - previousTime, 2 * stats.expectedEdgeLength);
+        stats.recall = match.recall;
+        stats.precision = match.precision;
+    }
     lap("output");
     return frame;
 }
@@ -526,34 +547,61 @@ void CrackTracker::loadState(const std::string& path) {
     impl_->hasState = true;
 }
 
-double persistentCrackFraction(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance) {
+namespace {
+
+// Sample points (8 per edge) of line cells and the length each stands for.
+void sampleLines(const std::vector<Vec3>& points, const std::vector<Segment>& lines, std::vector<Vec3>& samples,
+                 std::vector<double>& weights) {
+    const int perEdge = 8;
+    for (const Segment& l : lines) {
+        const Vec3 &a = points[l[0]], &b = points[l[1]];
+        for (int k = 0; k < perEdge; ++k) {
+            samples.push_back(a + (k + 0.5) / perEdge * (b - a));
+            weights.push_back((b - a).norm() / perEdge);
+        }
+    }
+}
+
+// The fraction of the sampled length within `distance` of `segments`; NaN for no length.
+double fractionNear(const std::vector<Vec3>& samples, const std::vector<double>& weights,
+                    const std::vector<std::array<Vec3, 2>>& segments, double distance, double& total) {
+    total = 0;
+    double near = 0;
+    const std::vector<double> d = segments.empty()
+                                      ? std::vector<double>(samples.size(), std::numeric_limits<double>::infinity())
+                                      : cracks::distanceToSegments(samples, segments);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        total += weights[i];
+        if (d[i] <= distance) near += weights[i];
+    }
+    return total > 0 ? near / total : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<std::array<Vec3, 2>> lineSegments(const std::vector<Vec3>& points, const std::vector<Segment>& lines) {
+    std::vector<std::array<Vec3, 2>> segments;
+    segments.reserve(lines.size());
+    for (const Segment& l : lines) segments.push_back({points[l[0]], points[l[1]]});
+    return segments;
+}
+
+}  // namespace
+
+CrackLengthMatch matchCrackLength(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance) {
     std::vector<Vec3> moved = previous.points;
-    auto u = previous.pointData.find("U");
+    const auto u = previous.pointData.find("U");
     if (u != previous.pointData.end() && u->second.kind == FieldKind::vector)
         for (std::size_t i = 0; i < moved.size(); ++i)
             moved[i] += dt * Vec3(u->second.values[3 * i], u->second.values[3 * i + 1], u->second.values[3 * i + 2]);
-    std::vector<std::array<Vec3, 2>> segments;
-    for (const Segment& l : next.lines) segments.push_back({next.points[l[0]], next.points[l[1]]});
-    const int samples = 8;
-    std::vector<Vec3> points;
+    CrackLengthMatch match;
+    std::vector<Vec3> samples;
     std::vector<double> weights;
-    for (const Segment& l : previous.lines) {
-        const Vec3 &a = moved[l[0]], &b = moved[l[1]];
-        const double length = (b - a).norm();
-        for (int k = 0; k < samples; ++k) {
-            points.push_back(a + (k + 0.5) / samples * (b - a));
-            weights.push_back(length / samples);
-        }
-    }
-    double total = 0, found = 0;
-    if (points.empty()) return 1.0;
-    const std::vector<double> d = segments.empty() ? std::vector<double>(points.size(), std::numeric_limits<double>::infinity())
-                                                   : cracks::distanceToSegments(points, segments);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        total += weights[i];
-        if (d[i] <= distance) found += weights[i];
-    }
-    return total > 0 ? found / total : 1.0;
+    sampleLines(moved, previous.lines, samples, weights);
+    match.recall = fractionNear(samples, weights, lineSegments(next.points, next.lines), distance, match.previousLength);
+    samples.clear();
+    weights.clear();
+    sampleLines(next.points, next.lines, samples, weights);
+    match.precision = fractionNear(samples, weights, lineSegments(moved, previous.lines), distance, match.nextLength);
+    return match;
 }
 
 }  // namespace crevasse::tracking

@@ -4,6 +4,7 @@
 
 #include "crevasse/testSupport/testMeshes.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,10 +89,10 @@ TEST(CrackTracker, CracksMoveWithTheSurface) {
     const double h = second.statistics.expectedEdgeLength;
     EXPECT_EQ(second.statistics.lostPoints, 0);
     EXPECT_EQ(second.statistics.missingEdges, 0);
-    EXPECT_GE(persistentCrackFraction(first.cracks, second.cracks, 1.0, 2 * h), 0.99);
+    EXPECT_GE(matchCrackLength(first.cracks, second.cracks, 1.0, 2 * h).recall, 0.99);
     EXPECT_GE(second.statistics.keptLength, 0.99 * second.statistics.previousLength);
     // ... and they moved: left where they were, most would be more than two edges off.
-    EXPECT_LT(persistentCrackFraction(first.cracks, second.cracks, 0.0, 2 * h), 0.5);
+    EXPECT_LT(matchCrackLength(first.cracks, second.cracks, 0.0, 2 * h).recall, 0.5);
     // The surface normal at every crack point is the plane's (+z: counter-clockwise from +z).
     const std::vector<Vec3> normals = tracker.crackNormals();
     ASSERT_EQ(normals.size(), tracker.crackPoints().size());
@@ -212,7 +213,70 @@ TEST(CrackTracker, CracksMovedBetweenFramesAreNotAdvectedAgain) {
     TriangleMesh moved = first.cracks;
     for (Vec3& p : moved.points) p += shift;
     const double h = second.statistics.expectedEdgeLength;
-    EXPECT_GE(persistentCrackFraction(moved, second.cracks, 0.0, 2 * h), 0.99);
+    EXPECT_GE(matchCrackLength(moved, second.cracks, 0.0, 2 * h).recall, 0.99);
     points.push_back(Vec3::Zero());
     EXPECT_THROW(tracker.moveCrackPoints(points, points, 2.0), TrackerError);  // not one per crack point
+}
+
+// Twenty frames of a rigid motion (translation and rotation in the plane): the cracks of
+// each frame, moved by the exact rigid motion (not by the tracker's velocity), lie on the
+// next frame's cracks (recall) and the next frame has no crack they do not explain
+// (precision), both >= 0.99; the tracker's own per-frame figures (the flow over the real
+// dt) agree. Negative control: the previous cracks left where they were (dt 0) miss.
+TEST(CrackTracker, RigidMotionKeepsPrecisionAndRecall) {
+    const std::string dict = writeFile("trackerRigid", kSettings);
+    CrackTracker tracker(dict);
+    const double dt = 1.0, omega = 0.02;  // [s], [rad/s]: 0.4 rad in all
+    const Vec3 v(0.1, 0.05, 0), centre0(0.5, 0.5, 0);
+    // The patch at time t: rotated by omega t about its centre, which moves with v;
+    // the velocity field of that motion, and the stress only in the first frame.
+    auto frameAt = [&](int k) {
+        const double t = k * dt;
+        TriangleMesh m = patch(Vec3::Zero(), Vec3::Zero(), k == 0 ? 1.0 : 0.0);
+        const Eigen::AngleAxisd rotation(omega * t, Vec3::UnitZ());
+        const Vec3 centre = centre0 + v * t;
+        Field& u = m.pointData["U"];
+        for (std::size_t i = 0; i < m.points.size(); ++i) {
+            m.points[i] = centre + rotation * (m.points[i] - centre0);
+            const Vec3 w = v + omega * Vec3::UnitZ().cross(m.points[i] - centre);
+            for (int c = 0; c < 3; ++c) u.values[3 * i + c] = w[c];
+        }
+        return m;
+    };
+    Frame previous = tracker.advance(frameAt(0), 0.0);
+    ASSERT_GT(length(previous.cracks), 1.0) << "no cracks to track";
+    EXPECT_TRUE(std::isnan(previous.statistics.recall)) << "no previous frame: undefined";
+    for (int k = 1; k <= 20; ++k) {
+        const Frame next = tracker.advance(frameAt(k), k * dt);
+        const double h = next.statistics.expectedEdgeLength;
+        // The exact motion from frame k-1 to k
+        TriangleMesh moved = previous.cracks;
+        moved.pointData.clear();
+        const Eigen::AngleAxisd step(omega * dt, Vec3::UnitZ());
+        const Vec3 from = centre0 + v * ((k - 1) * dt), to = centre0 + v * (k * dt);
+        for (Vec3& p : moved.points) p = to + step * (p - from);
+        const CrackLengthMatch exact = matchCrackLength(moved, next.cracks, 0.0, 2 * h);
+        EXPECT_GE(exact.recall, 0.99) << "frame " << k;
+        EXPECT_GE(exact.precision, 0.99) << "frame " << k;
+        EXPECT_GE(next.statistics.recall, 0.99) << "frame " << k;
+        EXPECT_GE(next.statistics.precision, 0.99) << "frame " << k;
+        // Left in place, the previous cracks are 0.11 m (about four edges) off
+        const CrackLengthMatch still = matchCrackLength(previous.cracks, next.cracks, 0.0, 2 * h);
+        EXPECT_LT(still.recall, 0.5) << "frame " << k;
+        EXPECT_LT(still.precision, 0.5) << "frame " << k;
+        previous = next;
+    }
+}
+
+TEST(CrackTracker, MatchOfNoCracksIsUndefined) {
+    TriangleMesh none, one;
+    one.points = {Vec3(0, 0, 0), Vec3(1, 0, 0)};
+    one.lines = {{0, 1}};
+    const CrackLengthMatch a = matchCrackLength(none, one, 0.0, 0.1);
+    EXPECT_TRUE(std::isnan(a.recall));
+    EXPECT_EQ(a.precision, 0.0) << "a crack nothing explains";
+    const CrackLengthMatch b = matchCrackLength(one, none, 0.0, 0.1);
+    EXPECT_EQ(b.recall, 0.0) << "a crack that was lost";
+    EXPECT_TRUE(std::isnan(b.precision));
+    EXPECT_DOUBLE_EQ(b.previousLength, 1.0);
 }

@@ -52,6 +52,10 @@ struct FrameStatistics {
     int lostPoints = 0;           // ... dropped: no surface under them
     double previousLength = 0;    // crack length of the previous frame
     double keptLength = 0;        // ... of it reopened in this frame
+    // The previous frame's cracks, moved with their velocity over the time between the
+    // frames, against this frame's (matchCrackLength, within two expected edge lengths);
+    // NaN in the first frame and where a frame has no cracks.
+    double recall = 0, precision = 0;
     int restoredEdges = 0;        // crack edges restored by a flip after re-tiling
     int reroutedEdges = 0;        // crack edges run along a short path of mesh edges instead
     int missingEdges = 0;         // crack edges none of that could keep
@@ -121,10 +125,19 @@ private:
     void keepState(const cracks::CrackSurface& cut, const TriangleMesh& retiled, double time);
 };
 
-// Fraction of the crack length of `previous` (line cells; their points moved by dt times
-// the point field U when present) that lies within `distance` of the line cells of
-// `next`: the persistence figure of the animation (sampled at 8 points per edge).
-double persistentCrackFraction(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance);
+// How the cracks of two frames lie on each other. `previous` and `next` are line cells;
+// the points of `previous` are moved by dt times its point field U when present (the
+// flow over the real time between the frames). Sampled at 8 points per edge:
+//   recall     the fraction of the moved previous crack length within `distance` of a
+//              crack of `next` (the cracks carried through the frame: the persistence);
+//   precision  the fraction of the crack length of `next` within `distance` of a moved
+//              previous crack (new growth lowers it; so does a crack that jumped).
+// Each is NaN where the length it divides by is zero: undefined, not 1.
+struct CrackLengthMatch {
+    double recall = 0, precision = 0;
+    double previousLength = 0, nextLength = 0;
+};
+CrackLengthMatch matchCrackLength(const TriangleMesh& previous, const TriangleMesh& next, double dt, double distance);
 
 }  // namespace tracking
 }  // namespace crevasse
