@@ -8,10 +8,8 @@
 namespace crevasse::cracks {
 
 std::map<int, int> CrackRegistry::numbers() const {
-    std::vector<std::pair<EdgeKey, int>> raw(edges.begin(), edges.end());
-    std::sort(raw.begin(), raw.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     std::map<int, int> out;
-    for (const auto& [key, id] : raw) out.emplace(root(id), int(out.size()));
+    for (const auto& [key, id] : edges) out.emplace(root(id), label(id));
     return out;
 }
 
@@ -57,9 +55,7 @@ CrackSet CrackRegistry::crackSet(const std::vector<Vec3>& points, const std::vec
     for (const auto& [ab, n] : originEdges) set.edges.push_back({pointIndex[ab.first], pointIndex[ab.second], n});
     for (int v : tipVertices()) {
         const Tip& tip = tips.at(v);
-        auto it = number.find(root(tip.crackId));
-        const int n = it != number.end() ? it->second : int(number.size());  // a tip without edges
-        set.tips.push_back({pointIndex[origin[v]], n, tip.boost});
+        set.tips.push_back({pointIndex[origin[v]], label(tip.crackId), tip.boost});
     }
     return set;
 }
@@ -67,7 +63,8 @@ CrackSet CrackRegistry::crackSet(const std::vector<Vec3>& points, const std::vec
 int CrackRegistry::rawIdFor(std::map<int, int>& givenToRaw, int given) {
     auto it = givenToRaw.find(given);
     if (it != givenToRaw.end()) return it->second;
-    return givenToRaw[given] = newCrack();
+    nextLabel_ = std::max(nextLabel_, given + 1);
+    return givenToRaw[given] = addCrack(given);
 }
 
 std::vector<std::vector<int>> matchCrackPoints(const std::vector<Vec3>& meshPoints,

@@ -221,8 +221,10 @@ TEST(CrackTracker, CracksMovedBetweenFramesAreNotAdvectedAgain) {
 // Twenty frames of a rigid motion (translation and rotation in the plane): the cracks of
 // each frame, moved by the exact rigid motion (not by the tracker's velocity), lie on the
 // next frame's cracks (recall) and the next frame has no crack they do not explain
-// (precision), both >= 0.99; the tracker's own per-frame figures (the flow over the real
-// dt) agree. Negative control: the previous cracks left where they were (dt 0) miss.
+// (precision), both >= 0.99, and every crack keeps its id; the tracker's own per-frame
+// figures (the flow over the real dt) agree. Negative control: the previous cracks left
+// where they were (dt 0) miss. (With the ids numbered by vertex order in each frame, as
+// before, the id check failed from the first frame on.)
 TEST(CrackTracker, RigidMotionKeepsPrecisionAndRecall) {
     const std::string dict = writeFile("trackerRigid", kSettings);
     CrackTracker tracker(dict);
@@ -256,6 +258,24 @@ TEST(CrackTracker, RigidMotionKeepsPrecisionAndRecall) {
         const Vec3 from = centre0 + v * ((k - 1) * dt), to = centre0 + v * (k * dt);
         for (Vec3& p : moved.points) p = to + step * (p - from);
         const CrackLengthMatch exact = matchCrackLength(moved, next.cracks, 0.0, 2 * h);
+        // Every crack keeps its id: the edge of this frame nearest to the middle of each
+        // moved previous edge has the previous edge's id (for >= 99 % of the length).
+        const Field& previousIds = previous.cracks.lineData.at("crackId");
+        const Field& nextIds = next.cracks.lineData.at("crackId");
+        double sameId = 0, all = 0;
+        for (std::size_t i = 0; i < moved.lines.size(); ++i) {
+            const Vec3 a = moved.points[moved.lines[i][0]], b = moved.points[moved.lines[i][1]];
+            const Vec3 mid = 0.5 * (a + b);
+            double best = 1e300;
+            std::size_t nearest = 0;
+            for (std::size_t j = 0; j < next.cracks.lines.size(); ++j) {
+                const Vec3 c = 0.5 * (next.cracks.points[next.cracks.lines[j][0]] + next.cracks.points[next.cracks.lines[j][1]]);
+                if ((c - mid).squaredNorm() < best) best = (c - mid).squaredNorm(), nearest = j;
+            }
+            all += (b - a).norm();
+            if (nextIds.values[nearest] == previousIds.values[i]) sameId += (b - a).norm();
+        }
+        EXPECT_GE(sameId, 0.99 * all) << "frame " << k << ": crack ids changed";
         EXPECT_GE(exact.recall, 0.99) << "frame " << k;
         EXPECT_GE(exact.precision, 0.99) << "frame " << k;
         EXPECT_GE(next.statistics.recall, 0.99) << "frame " << k;

@@ -12,6 +12,7 @@
 #include "crevasse/surface/topology.hpp"
 #include "crevasse/surface/unionFind.hpp"
 
+#include <algorithm>
 #include <map>
 #include <unordered_map>
 #include <vector>
@@ -37,12 +38,21 @@ public:
     std::unordered_map<EdgeKey, int, EdgeKeyHash> edges;  // crack edge -> raw crack id
     std::unordered_map<int, Tip> tips;                    // crack tip vertex -> its tip
 
-    int newCrack() { return ids_.add(); }
+    // A crack growing in this frame: the next free label.
+    int newCrack() { return addCrack(nextLabel_++); }
     int root(int id) const { return ids_.find(id); }
-    void merge(int a, int b) { ids_.join(a, b); }
+    // Two cracks that met: one crack, with the older (smaller) label of the two.
+    void merge(int a, int b) {
+        const int l = std::min(label(a), label(b));
+        ids_.join(a, b);
+        labels_[std::size_t(root(a))] = l;
+    }
+    // The crack's label: its id in the output, kept from frame to frame (a crack of an
+    // applied crack set keeps the id it had there; see rawIdFor).
+    int label(int id) const { return labels_[std::size_t(root(id))]; }
     bool isCrackEdge(int a, int b) const { return edges.count(EdgeKey(a, b)) > 0; }
 
-    // Crack root -> output number (0, 1, ... in the order of each crack's first edge).
+    // Crack root -> output number: its label.
     std::map<int, int> numbers() const;
     // The crack edges with their output numbers, sorted by vertex ids.
     std::vector<CrackEdge> numberedEdges() const;
@@ -52,11 +62,19 @@ public:
     CrackSet crackSet(const std::vector<Vec3>& points, const std::vector<int>& origin) const;
 
     // The raw id standing for crack `given` of a crack set being applied (a new crack the
-    // first time a given id is seen).
+    // first time a given id is seen), labelled `given`: the crack keeps its id, and cracks
+    // that grow later get labels above every given one. (A label is reused only if the
+    // crack that had the largest one was lost with its surface before the set was made.)
     int rawIdFor(std::map<int, int>& givenToRaw, int given);
 
 private:
+    int addCrack(int label) {
+        labels_.push_back(label);
+        return ids_.add();
+    }
     mutable UnionFind ids_;
+    std::vector<int> labels_;  // raw id -> label (valid at roots)
+    int nextLabel_ = 0;
 };
 
 // For every crack point, the mesh points within `tolerance` of it (all coincident
