@@ -63,6 +63,7 @@ int main(int argc, char *argv[])
 
     // A start time folder cut short by a kill is refused before it is read
     checkStartTime(runTime);
+    restoreStartTimeValue(runTime);
 
     #include "createMesh.H"
     #include "initContinuityErrs.H"

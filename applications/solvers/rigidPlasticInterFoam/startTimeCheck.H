@@ -13,7 +13,10 @@ Description
     is wrong with it, and the time folder to restart from.
 
     checkStartTime(runTime) is called after createTime.H, on every
-    processor (their folders are checked together).
+    processor (their folders are checked together); then
+    restoreStartTimeValue(runTime) takes the start time's exact value from
+    its uniform/time, so that a restart adds its steps to the same number
+    as the uninterrupted run.
 
 \*---------------------------------------------------------------------------*/
 
@@ -190,6 +193,38 @@ void checkStartTime(const Foam::Time& runTime)
         << " to restart from "
         << (previousName.empty() ? word("the previous time") : previousName)
         << exit(FatalIOError);
+}
+
+//- The start time's value as the run that wrote it had it. OpenFOAM takes
+//  the value of the folder's name ("0.05") when uniform/time's name agrees,
+//  not the stored value (0.0500000000000000375, the sum of the steps), so a
+//  restart would go on from a time off in its last digits: every later time,
+//  and every interval between crack frames, then differs from the
+//  uninterrupted run's by round-off. Restores the stored value when it has
+//  the same name.
+void restoreStartTimeValue(Foam::Time& runTime)
+{
+    using namespace Foam;
+    IOobject timeIO
+    (
+        "time", runTime.timeName(), "uniform", runTime,
+        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+    );
+    if (!timeIO.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+    const IOdictionary timeDict(timeIO);
+    scalar stored;
+    if
+    (
+        timeDict.readIfPresent("value", stored)
+     && stored != runTime.value()
+     && runTime.timeName(stored) == runTime.timeName()
+    )
+    {
+        runTime.setTime(stored, runTime.timeIndex());
+    }
 }
 
 } // End anonymous namespace

@@ -321,7 +321,11 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
         const std::vector<int> wCopies = separateVertex(w, touched);
         if (wCopies.size() == 1) {
             Tip& tip = registry_.tips[w];
-            tip.boost += params_.propagation * std::max(0.0, excess) * planeNormal * planeNormal.transpose();
+            // (p e) (n n^T), not ((p e) n) n^T: the latter is symmetric only to
+            // round-off, and the crack state stores the upper half, so a run
+            // restarted from it differed from the uninterrupted one
+            const Mat3 nn = planeNormal * planeNormal.transpose();
+            tip.boost += (params_.propagation * std::max(0.0, excess)) * nn;
             tip.crackId = crackId;
         }
     }

@@ -107,7 +107,6 @@ Foam::functionObjects::surfaceCracks::surfaceCracks
     outputDir_(runTime.globalPath()/"postProcessing"/name),
     advectEveryStep_(true),
     search_(),
-    crackPointCells_(),
     asynchronous_(false),
     frameWorker_(),
     pending_(),
@@ -382,11 +381,6 @@ void Foam::functionObjects::surfaceCracks::advectCrackPoints()
         return;
     }
     // A frame changes the crack points: the old cells are no start then
-    if (crackPointCells_.size() != points.size())
-    {
-        crackPointCells_ = labelList(points.size(), -1);
-    }
-
     // The crack points move with the dense phase: alpha U / alpha, so that
     // the air beside the surface (fast in a slump) does not drag them off it
     const volVectorField& U =
@@ -408,18 +402,11 @@ void Foam::functionObjects::surfaceCracks::advectCrackPoints()
     labelList found(points.size(), 0);
     forAll(points, i)
     {
-        // A walk from the last cell, else the tree: the walk can stop at a
-        // wall of a non-convex domain
-        label celli = -1;
-        if (crackPointCells_[i] >= 0)
-        {
-            celli = search_->findCell(points[i], crackPointCells_[i], true);
-        }
-        if (celli < 0)
-        {
-            celli = search_->findCell(points[i], -1, true);
-        }
-        crackPointCells_[i] = celli;
+        // The cell from the tree, not a walk from the point's last cell: a
+        // point on a face is then in the same cell whatever the history (a
+        // walk depends on where it starts, and a restarted run has no last
+        // cell), so a restart moves it as the uninterrupted run does
+        const label celli = search_->findCell(points[i], -1, true);
         if (celli >= 0)
         {
             const scalar a = interpolateAlpha.interpolate(points[i], celli);
@@ -577,17 +564,17 @@ bool Foam::functionObjects::surfaceCracks::end()
     // The master's: the other processors wait for it in the frames
     const scalar runSeconds = runClock_.elapsedTime();
     Info<< type() << ' ' << name() << ": " << nFrames_
-        << " frames in " << ms(frameSeconds_.second())
-        << " s, crack advection " << ms(advectSeconds_.second()) << " s: "
+        << " frames in " << ms(frameSeconds_.second()).c_str()
+        << " s, crack advection " << ms(advectSeconds_.second()).c_str() << " s: "
         << 0.1*std::round
            (
                1e3*(frameSeconds_.second() + advectSeconds_.second())
               /max(runSeconds, SMALL)
            )
-        << " % of the run's clock time " << ms(runSeconds)
+        << " % of the run's clock time " << ms(runSeconds).c_str()
         << " s since the start of the function object (cpu: frames "
-        << ms(frameSeconds_.first()) << " s, advection "
-        << ms(advectSeconds_.first()) << " s)" << nl;
+        << ms(frameSeconds_.first()).c_str() << " s, advection "
+        << ms(advectSeconds_.first()).c_str() << " s)" << nl;
     return true;
 }
 
@@ -642,7 +629,6 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
         cpu.cpuTimeIncrement(), clock.timeIncrement()
     );
     // The frame makes new crack points
-    crackPointCells_.clear();
 
     if (Pstream::master())
     {
@@ -826,9 +812,9 @@ void Foam::functionObjects::surfaceCracks::finishFrame()
     Info<< type() << " timing at " << frame.timeName
         << " [s, cpu/clock]: extract " << both(frame.extractSeconds).c_str()
         << ", gather " << both(frame.gatherSeconds).c_str()
-        << ", retile " << ms(retileSeconds)
-        << ", crack " << ms(crackSeconds)
-        << ", track " << ms(trackSeconds)
+        << ", retile " << ms(retileSeconds).c_str()
+        << ", crack " << ms(crackSeconds).c_str()
+        << ", track " << ms(trackSeconds).c_str()
         << " (tracker " << both(frame.trackerSeconds).c_str()
         << "), write " << both(writeSeconds).c_str()
         << ", frame "
@@ -844,7 +830,7 @@ void Foam::functionObjects::surfaceCracks::finishFrame()
     {
         // The tracker ran beside the solver; the solver waited this long
         // (clock only: the process's CPU time meanwhile is the worker's)
-        Info<< ", waited " << ms(waitSeconds.second()) << " (asynchronous)";
+        Info<< ", waited " << ms(waitSeconds.second()).c_str() << " (asynchronous)";
     }
     Info<< nl;
 }

@@ -158,10 +158,6 @@ class surfaceCracks
         //- Cell search for the advection (built on first use)
         autoPtr<meshSearch> search_;
 
-        //- Cell of each crack point in the last step (-1: not on this
-        //  processor), the start of the next search
-        labelList crackPointCells_;
-
         //- The tracker's part of a frame on a worker thread beside the
         //  solver (master only), finished at the next step
         bool asynchronous_;
