@@ -168,6 +168,24 @@ void symmetricEigen(const Foam::symmTensor& S, Foam::vector& lambda, Foam::tenso
 }
 
 
+//- A field of the start time if it was written there (a restart), else
+//  uniform value
+template<class Type>
+Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
+readIfPresent(const Foam::word& name, const Foam::fvMesh& mesh, const Foam::dimensioned<Type>& value)
+{
+    using namespace Foam;
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+    IOobject io(name, mesh.time().timeName(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE);
+    if (io.typeHeaderOk<fieldType>(true))
+    {
+        return tmp<fieldType>::New(io, mesh);
+    }
+    io.readOpt() = IOobject::NO_READ;
+    return tmp<fieldType>::New(io, mesh, value);
+}
+
+
 //- w with I w = L on the directions where I is not singular
 Foam::vector solveAngular(const Foam::symmTensor& I, const Foam::vector& L)
 {
@@ -227,16 +245,11 @@ Foam::rigidRegions::rigidRegions
     ),
     rigidBody_
     (
-        IOobject
-        (
-            "rigidBody",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar("rigidBody", dimless, -1)
+        readIfPresent("rigidBody", mesh, dimensionedScalar("rigidBody", dimless, -1))
+    ),
+    spin_
+    (
+        readIfPresent("rigidSpin", mesh, dimensionedVector(dimless/dimTime, Zero))
     ),
     bodies_(),
     testStress_
@@ -455,13 +468,29 @@ void Foam::rigidRegions::sumBodies
     }
 
     // Angular momentum and inertia about the centre, wall contacts: local
-    // sums, reduced below. Each cell is a cube of side dx, not a point: its
-    // own inertia m dx^2/6 per axis, and its own spin (half the curl of U,
-    // which a rigid rotation w gives exactly: w) in the angular momentum, so
-    // that no body is singular (one cell, one row of cells) and the
-    // projection keeps the angular momentum of the cubes
-    const scalarField dx(cellSize(mesh_));
-    const volVectorField spin(0.5*fvc::curl(U));
+    // sums, reduced below. Each cell is a body of its own shape, not a
+    // point: its own inertia rho (tr(J) Id - J) from the second moment J of
+    // its volume about its centre (cellSecondMoment; m dx^2/6 per axis for a
+    // cube of side dx), and its own spin s in the angular momentum, so that
+    // no body is singular (one cell, one row of cells) and the projection
+    // keeps the angular momentum of the cells. The spin of a cell that was
+    // rigid at the last step is its body's rotation then (rigidSpin): the
+    // momentum equation puts no couple on a cell, so nothing else changed
+    // it; half the curl of U there would see the air next to the body's
+    // surface cells (measured: a 5 x 4 x 3 cell block tumbling in air lost
+    // 15 % of its angular momentum in 10 steps). Other cells: curl(U)/2,
+    // the local rotation of the flow.
+    const volVectorField curlSpin(0.5*fvc::curl(U));
+    const scalarField& wasRigid = rigidBody_.primitiveField();
+    const vectorField& lastSpin = spin_.primitiveField();
+    vectorField spin(curlSpin.primitiveField());
+    forAll(spin, celli)
+    {
+        if (wasRigid[celli] > -0.5)
+        {
+            spin[celli] = lastSpin[celli];
+        }
+    }
     List<body> local(bodies_.size());
     forAll(cellBody, celli)
     {
@@ -469,13 +498,13 @@ void Foam::rigidRegions::sumBodies
         if (bi >= 0)
         {
             const scalar m = rho[celli]*V[celli];
-            const scalar cellInertia = m*sqr(dx[celli])/6;
+            const symmTensor J(rho[celli]*cellSecondMoment(mesh_, celli));
+            const symmTensor cellInertia(tr(J)*symmTensor::I - J);
             const vector r(C[celli] - bodies_[bi].centre);
             local[bi].angularMomentum +=
-                m*(r ^ U[celli]) + cellInertia*spin[celli];
+                m*(r ^ U[celli]) + (cellInertia & spin[celli]);
             local[bi].inertia +=
-                m*(magSqr(r)*symmTensor::I - sqr(r))
-              + cellInertia*symmTensor::I;
+                m*(magSqr(r)*symmTensor::I - sqr(r)) + cellInertia;
         }
     }
 
@@ -821,6 +850,7 @@ void Foam::rigidRegions::read(const dictionary& dict)
     const IOobject::writeOption w = active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
     rigid_.writeOpt() = w;
     rigidBody_.writeOpt() = w;
+    spin_.writeOpt() = w;
     testStress_.writeOpt() = w;
 }
 
@@ -913,11 +943,14 @@ void Foam::rigidRegions::correct
     project(cellBody, cellRegion, nRegions, U, phi);
 
     scalarField& id = rigidBody_.primitiveFieldRef();
+    vectorField& spin = spin_.primitiveFieldRef();
     forAll(cellBody, celli)
     {
         id[celli] = cellBody[celli];
+        spin[celli] = cellBody[celli] >= 0 ? bodies_[cellBody[celli]].omega : Zero;
     }
     rigidBody_.correctBoundaryConditions();
+    spin_.correctBoundaryConditions();
 
     label nRigid = 0;
     forAll(cellBody, celli)

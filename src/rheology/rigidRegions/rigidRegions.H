@@ -16,12 +16,14 @@ Description
     2. rigid cells joined through faces form bodies R_i: OpenFOAM's
        regionSplit, global across processors;
     3. each body gets the velocity v + w x r that has its linear and angular
-       momentum (eqs 2.33-2.36), each cell a cube of side dx with its own
-       inertia m dx^2/6 and spin s = curl(U)/2: M v = sum m u,
-       I w = sum (r x m u + m dx^2/6 s),
-       I = sum (m (|r|^2 Id - r r^T) + m dx^2/6 Id) about the centre of
-       mass, so I is never singular; in a 2D case w is about the empty
-       direction only.
+       momentum (eqs 2.33-2.36), each cell with its own inertia
+       I_c = rho (tr(J) Id - J) from the second moment J of its volume
+       (cellSecondMoment; m dx^2/6 per axis for a cube) and its own spin s:
+       M v = sum m u, I w = sum (r x m u + I_c s),
+       I = sum (m (|r|^2 Id - r r^T) + I_c) about the centre of mass, so I
+       is never singular; s is the rotation of the cell's body at the last
+       step where the cell was rigid then (rigidSpin), curl(U)/2 elsewhere;
+       in a 2D case w is about the empty direction only.
 
     The momentum of a body is taken without the Coulomb forces the
     momentum equation gave its wall cells (coulombFriction::addWallForce):
@@ -60,7 +62,9 @@ Description
     }
     \endverbatim
 
-    Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere).
+    Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere),
+    rigidSpin (the rotation of the body of each rigid cell, zero elsewhere;
+    rigidBody and rigidSpin are read at a restart).
 
 SourceFiles
     rigidRegions.C
@@ -132,8 +136,13 @@ private:
         //- 1 in rigid cells, 0 elsewhere
         volScalarField rigid_;
 
-        //- Body id in rigid cells, -1 elsewhere
+        //- Body id in rigid cells, -1 elsewhere (read at a restart: the
+        //  cells whose spin is known)
         volScalarField rigidBody_;
+
+        //- The spin of each rigid cell: its body's rotation w after the
+        //  last projection (zero elsewhere; read at a restart)
+        volVectorField spin_;
 
         //- The bodies of the last correct()
         List<body> bodies_;
