@@ -14,6 +14,7 @@
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -183,6 +184,68 @@ readIfPresent(const Foam::word& name, const Foam::fvMesh& mesh, const Foam::dime
     }
     io.readOpt() = IOobject::NO_READ;
     return tmp<fieldType>::New(io, mesh, value);
+}
+
+
+//- Add the unit normal n to a list of distinct normals
+void appendNormal(Foam::List<Foam::vector>& normals, const Foam::vector& n)
+{
+    for (const Foam::vector& m : normals)
+    {
+        if ((m & n) > 1 - 1e-10)
+        {
+            return;
+        }
+    }
+    normals.append(n);
+}
+
+
+//- Merge the normal lists of two processors
+struct mergeNormalsOp
+{
+    void operator()(Foam::List<Foam::vector>& a, const Foam::List<Foam::vector>& b) const
+    {
+        for (const Foam::vector& n : b)
+        {
+            appendNormal(a, n);
+        }
+    }
+};
+
+
+//- The velocity nearest to v with v.n_k <= 0 for every unit normal n_k:
+//  v - sum lambda_k n_k, lambda_k >= 0 (Hildreth's coordinate ascent on
+//  the dual; one sweep for orthogonal normals). lambda: the velocity each
+//  wall takes away
+Foam::vector unilateral
+(
+    const Foam::vector& v,
+    const Foam::List<Foam::vector>& normals,
+    Foam::scalarList& lambda
+)
+{
+    using namespace Foam;
+    lambda.setSize(normals.size());
+    lambda = 0;
+    vector u(v);
+    const scalar tolerance = 1e-15*(mag(v) + VSMALL);
+    for (label sweep = 0; sweep < 1000; ++sweep)
+    {
+        scalar change = 0;
+        forAll(normals, k)
+        {
+            const scalar l = max(lambda[k] + (u & normals[k]), scalar(0));
+            u -= (l - lambda[k])*normals[k];
+            change = max(change, mag(l - lambda[k]));
+            lambda[k] = l;
+        }
+        if (change <= tolerance)
+        {
+            break;
+        }
+    }
+    return u;
 }
 
 
@@ -544,6 +607,7 @@ void Foam::rigidRegions::sumBodies
                 const scalar muW =
                     coulombPtr ? coulombPtr->frictionCoefficient() : 0;
                 local[bi].slipArea += Sf[i];
+                appendNormal(local[bi].slipNormals, Sf[i]/mag(Sf[i]));
                 local[bi].frictionForce += muW*max(pp[i], scalar(0))*mag(Sf[i]);
                 local[bi].contactArea += mag(Sf[i]);
                 local[bi].frictionArea += muW*mag(Sf[i]);
@@ -556,6 +620,31 @@ void Foam::rigidRegions::sumBodies
         }
     }
     reduceBodies(local);
+    {
+        List<List<vector>> normals(local.size());
+        forAll(local, bi)
+        {
+            normals[bi] = local[bi].slipNormals;
+        }
+        Pstream::listCombineGather(normals, mergeNormalsOp());
+        Pstream::listCombineScatter(normals);
+        forAll(local, bi)
+        {
+            // The same order on every processor count
+            std::sort
+            (
+                normals[bi].begin(),
+                normals[bi].end(),
+                [](const vector& a, const vector& b)
+                {
+                    if (a.x() != b.x()) return a.x() < b.x();
+                    if (a.y() != b.y()) return a.y() < b.y();
+                    return a.z() < b.z();
+                }
+            );
+            local[bi].slipNormals = normals[bi];
+        }
+    }
 
     forAll(bodies_, bi)
     {
@@ -564,6 +653,7 @@ void Foam::rigidRegions::sumBodies
         b.inertia = local[bi].inertia;
         b.stickFaces = local[bi].stickFaces;
         b.slipArea = local[bi].slipArea;
+        b.slipNormals = local[bi].slipNormals;
         b.frictionForce = local[bi].frictionForce;
         b.contactArea = local[bi].contactArea;
         b.frictionArea = local[bi].frictionArea;
@@ -617,25 +707,55 @@ void Foam::rigidRegions::solveBodies()
         else if (b.slipFaces > 0)
         {
             b.omega = Zero;
-            const scalar magArea = mag(b.slipArea);
-            if (magArea > VSMALL)
-            {
-                const vector n(b.slipArea/magArea);     // out of the domain
-                const scalar vn = max(b.velocity & n, scalar(0));
-                b.velocity -= vn*n;
+            // No velocity into any wall it touches: a unilateral
+            // constraint per distinct contact normal (a corner holds the
+            // body on both walls, not only along their mean normal)
+            scalarList lambda;
+            b.velocity = unilateral(b.velocity, b.slipNormals, lambda);
 
-                // Coulomb friction on the tangential velocity, from the
-                // normal impulse: pressure, and the momentum into the wall
-                const scalar meanMu =
-                    b.frictionArea/max(b.contactArea, VSMALL);
-                const vector vt(b.velocity - (b.velocity & n)*n);
-                const scalar magVt = mag(vt);
-                const scalar dv =
-                    deltaT*b.frictionForce/max(b.mass, VSMALL) + meanMu*vn;
-                if (magVt > VSMALL)
+            // Coulomb friction on the velocity along the walls, from the
+            // normal impulse: pressure, and the momentum into the walls.
+            // Along the walls: without its components along the normals of
+            // the walls it presses on or slides along (lambda > 0 or
+            // v.n = 0, not those it leaves), or along the mean normal
+            // where there is none
+            const scalar meanMu =
+                b.frictionArea/max(b.contactArea, VSMALL);
+            const scalar tolerance = 1e-12*mag(b.velocity);
+            List<vector> basis;
+            forAll(b.slipNormals, k)
+            {
+                const vector& n = b.slipNormals[k];
+                if (lambda[k] > 0 || (b.velocity & n) > -tolerance)
                 {
-                    b.velocity -= min(dv, magVt)*vt/magVt;
+                    vector e(n);
+                    for (const vector& q : basis)
+                    {
+                        e -= (e & q)*q;
+                    }
+                    if (mag(e) > 1e-6)
+                    {
+                        basis.append(e/mag(e));
+                    }
                 }
+            }
+            const scalar magArea = mag(b.slipArea);
+            if (basis.empty() && magArea > VSMALL)
+            {
+                basis.append(b.slipArea/magArea);
+            }
+            vector vt(b.velocity);
+            for (const vector& q : basis)
+            {
+                vt -= (vt & q)*q;
+            }
+            const scalar magVt = mag(vt);
+            const scalar dv =
+                deltaT*b.frictionForce/max(b.mass, VSMALL)
+              + meanMu*sum(lambda);
+            if (magVt > VSMALL)
+            {
+                b.velocity -= min(dv, magVt)*vt/magVt;
             }
         }
     }

@@ -33,13 +33,16 @@ Description
     - a body touching a wall whose velocity condition holds the material
       (noSlip, fixedValue, ...) sticks to it: v = 0, w = 0, as sand at rest
       on a rough floor;
-    - a body touching only slip or coulombFriction walls does not turn
-      (w = 0), loses the part of its velocity into the wall (along the mean
-      contact normal n), and Coulomb friction reduces its tangential
-      velocity by the friction of the normal impulse the wall gives it,
-      the pressure on the contact faces over the step plus the momentum
-      into the wall the projection removes:
-          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M max(v.n, 0)]/M
+    - a body touching only slip or coulombFriction walls or symmetry
+      planes does not turn (w = 0) and moves into none of them: v becomes
+      the velocity nearest to it with v.n_k <= 0 for every distinct contact
+      normal n_k (a unilateral constraint per normal, so that a body in a
+      corner enters neither wall), v' = v - sum lambda_k n_k, lambda_k >= 0;
+      Coulomb friction then reduces its velocity along the walls by the
+      friction of the normal impulse the walls give it, the pressure on
+      the contact faces over the step plus the momentum into the walls the
+      constraints remove:
+          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M sum(lambda_k)]/M
       down to zero (mu_w = 0 for slip, mu_m the area-weighted mean mu_w).
     So a heap at rest stays at rest and no body slides or turns through a
     wall. A body starts to move again where its cells yield.
@@ -103,6 +106,7 @@ public:
         // Contacts with walls
         label stickFaces = 0;
         vector slipArea = Zero;         // sum of S_f of slip/friction faces
+        List<vector> slipNormals;       // their distinct unit normals
         scalar frictionForce = 0;       // sum of mu_w max(p, 0) |S_f|
         scalar contactArea = 0;         // sum of |S_f|
         scalar frictionArea = 0;        // sum of mu_w |S_f|
