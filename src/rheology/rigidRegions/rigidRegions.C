@@ -14,6 +14,7 @@
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -168,6 +169,86 @@ void symmetricEigen(const Foam::symmTensor& S, Foam::vector& lambda, Foam::tenso
 }
 
 
+//- A field of the start time if it was written there (a restart), else
+//  uniform value
+template<class Type>
+Foam::tmp<Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>>
+readIfPresent(const Foam::word& name, const Foam::fvMesh& mesh, const Foam::dimensioned<Type>& value)
+{
+    using namespace Foam;
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+    IOobject io(name, mesh.time().timeName(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE);
+    if (io.typeHeaderOk<fieldType>(true))
+    {
+        return tmp<fieldType>::New(io, mesh);
+    }
+    io.readOpt() = IOobject::NO_READ;
+    return tmp<fieldType>::New(io, mesh, value);
+}
+
+
+//- Add the unit normal n to a list of distinct normals
+void appendNormal(Foam::List<Foam::vector>& normals, const Foam::vector& n)
+{
+    for (const Foam::vector& m : normals)
+    {
+        if ((m & n) > 1 - 1e-10)
+        {
+            return;
+        }
+    }
+    normals.append(n);
+}
+
+
+//- Merge the normal lists of two processors
+struct mergeNormalsOp
+{
+    void operator()(Foam::List<Foam::vector>& a, const Foam::List<Foam::vector>& b) const
+    {
+        for (const Foam::vector& n : b)
+        {
+            appendNormal(a, n);
+        }
+    }
+};
+
+
+//- The velocity nearest to v with v.n_k <= 0 for every unit normal n_k:
+//  v - sum lambda_k n_k, lambda_k >= 0 (Hildreth's coordinate ascent on
+//  the dual; one sweep for orthogonal normals). lambda: the velocity each
+//  wall takes away
+Foam::vector unilateral
+(
+    const Foam::vector& v,
+    const Foam::List<Foam::vector>& normals,
+    Foam::scalarList& lambda
+)
+{
+    using namespace Foam;
+    lambda.setSize(normals.size());
+    lambda = 0;
+    vector u(v);
+    const scalar tolerance = 1e-15*(mag(v) + VSMALL);
+    for (label sweep = 0; sweep < 1000; ++sweep)
+    {
+        scalar change = 0;
+        forAll(normals, k)
+        {
+            const scalar l = max(lambda[k] + (u & normals[k]), scalar(0));
+            u -= (l - lambda[k])*normals[k];
+            change = max(change, mag(l - lambda[k]));
+            lambda[k] = l;
+        }
+        if (change <= tolerance)
+        {
+            break;
+        }
+    }
+    return u;
+}
+
+
 //- w with I w = L on the directions where I is not singular
 Foam::vector solveAngular(const Foam::symmTensor& I, const Foam::vector& L)
 {
@@ -227,16 +308,11 @@ Foam::rigidRegions::rigidRegions
     ),
     rigidBody_
     (
-        IOobject
-        (
-            "rigidBody",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar("rigidBody", dimless, -1)
+        readIfPresent("rigidBody", mesh, dimensionedScalar("rigidBody", dimless, -1))
+    ),
+    spin_
+    (
+        readIfPresent("rigidSpin", mesh, dimensionedVector(dimless/dimTime, Zero))
     ),
     bodies_(),
     testStress_
@@ -455,13 +531,29 @@ void Foam::rigidRegions::sumBodies
     }
 
     // Angular momentum and inertia about the centre, wall contacts: local
-    // sums, reduced below. Each cell is a cube of side dx, not a point: its
-    // own inertia m dx^2/6 per axis, and its own spin (half the curl of U,
-    // which a rigid rotation w gives exactly: w) in the angular momentum, so
-    // that no body is singular (one cell, one row of cells) and the
-    // projection keeps the angular momentum of the cubes
-    const scalarField dx(cellSize(mesh_));
-    const volVectorField spin(0.5*fvc::curl(U));
+    // sums, reduced below. Each cell is a body of its own shape, not a
+    // point: its own inertia rho (tr(J) Id - J) from the second moment J of
+    // its volume about its centre (cellSecondMoment; m dx^2/6 per axis for a
+    // cube of side dx), and its own spin s in the angular momentum, so that
+    // no body is singular (one cell, one row of cells) and the projection
+    // keeps the angular momentum of the cells. The spin of a cell that was
+    // rigid at the last step is its body's rotation then (rigidSpin): the
+    // momentum equation puts no couple on a cell, so nothing else changed
+    // it; half the curl of U there would see the air next to the body's
+    // surface cells (measured: a 5 x 4 x 3 cell block tumbling in air lost
+    // 15 % of its angular momentum in 10 steps). Other cells: curl(U)/2,
+    // the local rotation of the flow.
+    const volVectorField curlSpin(0.5*fvc::curl(U));
+    const scalarField& wasRigid = rigidBody_.primitiveField();
+    const vectorField& lastSpin = spin_.primitiveField();
+    vectorField spin(curlSpin.primitiveField());
+    forAll(spin, celli)
+    {
+        if (wasRigid[celli] > -0.5)
+        {
+            spin[celli] = lastSpin[celli];
+        }
+    }
     List<body> local(bodies_.size());
     forAll(cellBody, celli)
     {
@@ -469,13 +561,13 @@ void Foam::rigidRegions::sumBodies
         if (bi >= 0)
         {
             const scalar m = rho[celli]*V[celli];
-            const scalar cellInertia = m*sqr(dx[celli])/6;
+            const symmTensor J(rho[celli]*cellSecondMoment(mesh_, celli));
+            const symmTensor cellInertia(tr(J)*symmTensor::I - J);
             const vector r(C[celli] - bodies_[bi].centre);
             local[bi].angularMomentum +=
-                m*(r ^ U[celli]) + cellInertia*spin[celli];
+                m*(r ^ U[celli]) + (cellInertia & spin[celli]);
             local[bi].inertia +=
-                m*(magSqr(r)*symmTensor::I - sqr(r))
-              + cellInertia*symmTensor::I;
+                m*(magSqr(r)*symmTensor::I - sqr(r)) + cellInertia;
         }
     }
 
@@ -515,6 +607,7 @@ void Foam::rigidRegions::sumBodies
                 const scalar muW =
                     coulombPtr ? coulombPtr->frictionCoefficient() : 0;
                 local[bi].slipArea += Sf[i];
+                appendNormal(local[bi].slipNormals, Sf[i]/mag(Sf[i]));
                 local[bi].frictionForce += muW*max(pp[i], scalar(0))*mag(Sf[i]);
                 local[bi].contactArea += mag(Sf[i]);
                 local[bi].frictionArea += muW*mag(Sf[i]);
@@ -527,6 +620,31 @@ void Foam::rigidRegions::sumBodies
         }
     }
     reduceBodies(local);
+    {
+        List<List<vector>> normals(local.size());
+        forAll(local, bi)
+        {
+            normals[bi] = local[bi].slipNormals;
+        }
+        Pstream::listCombineGather(normals, mergeNormalsOp());
+        Pstream::listCombineScatter(normals);
+        forAll(local, bi)
+        {
+            // The same order on every processor count
+            std::sort
+            (
+                normals[bi].begin(),
+                normals[bi].end(),
+                [](const vector& a, const vector& b)
+                {
+                    if (a.x() != b.x()) return a.x() < b.x();
+                    if (a.y() != b.y()) return a.y() < b.y();
+                    return a.z() < b.z();
+                }
+            );
+            local[bi].slipNormals = normals[bi];
+        }
+    }
 
     forAll(bodies_, bi)
     {
@@ -535,6 +653,7 @@ void Foam::rigidRegions::sumBodies
         b.inertia = local[bi].inertia;
         b.stickFaces = local[bi].stickFaces;
         b.slipArea = local[bi].slipArea;
+        b.slipNormals = local[bi].slipNormals;
         b.frictionForce = local[bi].frictionForce;
         b.contactArea = local[bi].contactArea;
         b.frictionArea = local[bi].frictionArea;
@@ -588,25 +707,55 @@ void Foam::rigidRegions::solveBodies()
         else if (b.slipFaces > 0)
         {
             b.omega = Zero;
-            const scalar magArea = mag(b.slipArea);
-            if (magArea > VSMALL)
-            {
-                const vector n(b.slipArea/magArea);     // out of the domain
-                const scalar vn = max(b.velocity & n, scalar(0));
-                b.velocity -= vn*n;
+            // No velocity into any wall it touches: a unilateral
+            // constraint per distinct contact normal (a corner holds the
+            // body on both walls, not only along their mean normal)
+            scalarList lambda;
+            b.velocity = unilateral(b.velocity, b.slipNormals, lambda);
 
-                // Coulomb friction on the tangential velocity, from the
-                // normal impulse: pressure, and the momentum into the wall
-                const scalar meanMu =
-                    b.frictionArea/max(b.contactArea, VSMALL);
-                const vector vt(b.velocity - (b.velocity & n)*n);
-                const scalar magVt = mag(vt);
-                const scalar dv =
-                    deltaT*b.frictionForce/max(b.mass, VSMALL) + meanMu*vn;
-                if (magVt > VSMALL)
+            // Coulomb friction on the velocity along the walls, from the
+            // normal impulse: pressure, and the momentum into the walls.
+            // Along the walls: without its components along the normals of
+            // the walls it presses on or slides along (lambda > 0 or
+            // v.n = 0, not those it leaves), or along the mean normal
+            // where there is none
+            const scalar meanMu =
+                b.frictionArea/max(b.contactArea, VSMALL);
+            const scalar tolerance = 1e-12*mag(b.velocity);
+            List<vector> basis;
+            forAll(b.slipNormals, k)
+            {
+                const vector& n = b.slipNormals[k];
+                if (lambda[k] > 0 || (b.velocity & n) > -tolerance)
                 {
-                    b.velocity -= min(dv, magVt)*vt/magVt;
+                    vector e(n);
+                    for (const vector& q : basis)
+                    {
+                        e -= (e & q)*q;
+                    }
+                    if (mag(e) > 1e-6)
+                    {
+                        basis.append(e/mag(e));
+                    }
                 }
+            }
+            const scalar magArea = mag(b.slipArea);
+            if (basis.empty() && magArea > VSMALL)
+            {
+                basis.append(b.slipArea/magArea);
+            }
+            vector vt(b.velocity);
+            for (const vector& q : basis)
+            {
+                vt -= (vt & q)*q;
+            }
+            const scalar magVt = mag(vt);
+            const scalar dv =
+                deltaT*b.frictionForce/max(b.mass, VSMALL)
+              + meanMu*sum(lambda);
+            if (magVt > VSMALL)
+            {
+                b.velocity -= min(dv, magVt)*vt/magVt;
             }
         }
     }
@@ -842,6 +991,7 @@ void Foam::rigidRegions::read(const dictionary& dict)
     const IOobject::writeOption w = active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
     rigid_.writeOpt() = w;
     rigidBody_.writeOpt() = w;
+    spin_.writeOpt() = w;
     testStress_.writeOpt() = w;
 }
 
@@ -937,11 +1087,14 @@ void Foam::rigidRegions::correct
     }
 
     scalarField& id = rigidBody_.primitiveFieldRef();
+    vectorField& spin = spin_.primitiveFieldRef();
     forAll(cellBody, celli)
     {
         id[celli] = cellBody[celli];
+        spin[celli] = cellBody[celli] >= 0 ? bodies_[cellBody[celli]].omega : Zero;
     }
     rigidBody_.correctBoundaryConditions();
+    spin_.correctBoundaryConditions();
 
     label nRigid = 0;
     forAll(cellBody, celli)

@@ -16,12 +16,14 @@ Description
     2. rigid cells joined through faces form bodies R_i: OpenFOAM's
        regionSplit, global across processors;
     3. each body gets the velocity v + w x r that has its linear and angular
-       momentum (eqs 2.33-2.36), each cell a cube of side dx with its own
-       inertia m dx^2/6 and spin s = curl(U)/2: M v = sum m u,
-       I w = sum (r x m u + m dx^2/6 s),
-       I = sum (m (|r|^2 Id - r r^T) + m dx^2/6 Id) about the centre of
-       mass, so I is never singular; in a 2D case w is about the empty
-       direction only.
+       momentum (eqs 2.33-2.36), each cell with its own inertia
+       I_c = rho (tr(J) Id - J) from the second moment J of its volume
+       (cellSecondMoment; m dx^2/6 per axis for a cube) and its own spin s:
+       M v = sum m u, I w = sum (r x m u + I_c s),
+       I = sum (m (|r|^2 Id - r r^T) + I_c) about the centre of mass, so I
+       is never singular; s is the rotation of the cell's body at the last
+       step where the cell was rigid then (rigidSpin), curl(U)/2 elsewhere;
+       in a 2D case w is about the empty direction only.
 
     The momentum of a body is taken without the Coulomb forces the
     momentum equation gave its wall cells (coulombFriction::addWallForce):
@@ -31,13 +33,16 @@ Description
     - a body touching a wall whose velocity condition holds the material
       (noSlip, fixedValue, ...) sticks to it: v = 0, w = 0, as sand at rest
       on a rough floor;
-    - a body touching only slip or coulombFriction walls does not turn
-      (w = 0), loses the part of its velocity into the wall (along the mean
-      contact normal n), and Coulomb friction reduces its tangential
-      velocity by the friction of the normal impulse the wall gives it,
-      the pressure on the contact faces over the step plus the momentum
-      into the wall the projection removes:
-          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M max(v.n, 0)]/M
+    - a body touching only slip or coulombFriction walls or symmetry
+      planes does not turn (w = 0) and moves into none of them: v becomes
+      the velocity nearest to it with v.n_k <= 0 for every distinct contact
+      normal n_k (a unilateral constraint per normal, so that a body in a
+      corner enters neither wall), v' = v - sum lambda_k n_k, lambda_k >= 0;
+      Coulomb friction then reduces its velocity along the walls by the
+      friction of the normal impulse the walls give it, the pressure on
+      the contact faces over the step plus the momentum into the walls the
+      constraints remove:
+          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M sum(lambda_k)]/M
       down to zero (mu_w = 0 for slip, mu_m the area-weighted mean mu_w).
     So a heap at rest stays at rest and no body slides or turns through a
     wall. A body starts to move again where its cells yield.
@@ -60,7 +65,9 @@ Description
     }
     \endverbatim
 
-    Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere).
+    Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere),
+    rigidSpin (the rotation of the body of each rigid cell, zero elsewhere;
+    rigidBody and rigidSpin are read at a restart).
 
 SourceFiles
     rigidRegions.C
@@ -99,6 +106,7 @@ public:
         // Contacts with walls
         label stickFaces = 0;
         vector slipArea = Zero;         // sum of S_f of slip/friction faces
+        List<vector> slipNormals;       // their distinct unit normals
         scalar frictionForce = 0;       // sum of mu_w max(p, 0) |S_f|
         scalar contactArea = 0;         // sum of |S_f|
         scalar frictionArea = 0;        // sum of mu_w |S_f|
@@ -132,8 +140,13 @@ private:
         //- 1 in rigid cells, 0 elsewhere
         volScalarField rigid_;
 
-        //- Body id in rigid cells, -1 elsewhere
+        //- Body id in rigid cells, -1 elsewhere (read at a restart: the
+        //  cells whose spin is known)
         volScalarField rigidBody_;
+
+        //- The spin of each rigid cell: its body's rotation w after the
+        //  last projection (zero elsewhere; read at a restart)
+        volVectorField spin_;
 
         //- The bodies of the last correct()
         List<body> bodies_;
