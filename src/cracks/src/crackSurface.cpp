@@ -249,7 +249,7 @@ std::priority_queue<CrackSurface::QueueEntry> CrackSurface::candidateQueue(const
         if (vertexTris_[v].size() < 2) continue;
         const double bound = largestEigenBound(zeta[v]);
         if (bound <= toughness_[v]) continue;
-        queue.push({bound, v, version_[v], queueRank(v)});
+        queue.push({priority(v, bound, toughness_[v]), v, version_[v], queueRank(v)});
         ++candidates;
     }
     stats_.lastFailingNodes = candidates;
@@ -277,8 +277,8 @@ void CrackSurface::iterate() {
             // Still holds the iteration's tensor (its version is unchanged).
             const PrincipalValue pv = largestEigen(zeta[e.vertex]);
             exact[e.vertex] = 1;
-            if (pv.value > threshold(e.vertex, pv.direction))
-                queue.push({pv.value, e.vertex, version_[e.vertex], queueRank(e.vertex)});
+            const double tau = threshold(e.vertex, pv.direction);
+            if (pv.value > tau) queue.push({priority(e.vertex, pv.value, tau), e.vertex, version_[e.vertex], queueRank(e.vertex)});
             continue;
         }
         const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
@@ -307,7 +307,8 @@ void CrackSurface::iterate() {
                 if (vertexTris_[w].size() < 2) continue;
                 const Mat3 z = separationTensor(w);
                 const PrincipalValue p = largestEigenBound(z) <= toughness_[w] ? PrincipalValue{} : largestEigen(z);
-                if (p.value > threshold(w, p.direction)) queue.push({p.value, w, version_[w], queueRank(w)});
+                const double tau = threshold(w, p.direction);
+                if (p.value > tau) queue.push({priority(w, p.value, tau), w, version_[w], queueRank(w)});
                 else if (queueRank(w)) arrested.push_back(w);
             }
         };

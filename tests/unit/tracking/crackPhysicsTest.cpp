@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <numeric>
@@ -169,13 +170,20 @@ TEST(CrackPhysics, NodesFailAtTheTensileStrengthOnEveryResolution) {
     EXPECT_EQ(failing(fine, 1.1 * kStrength, raw), 0);
 }
 
-// NOT YET MET, so disabled: the fine mesh has 14-16 % more crack length per area and a
-// 12-14 % smaller spacing (seeds 1, 3, 7: 7.11-7.20 vs 8.15-8.26 1/m, 0.141 vs 0.121-0.123 m),
-// at the edge of the 15 % asked; the extra length is short cracks nucleated where the stress
-// between two cracks is just at sigma_t. Run with --gtest_also_run_disabled_tests (about 5 s
-// CPU).
-TEST(CrackPhysics, DISABLED_UniaxialPatternDoesNotDependOnTheResolution) {
-    const CrackParameters params = physical(StressSource::Type::directional);
+// The pattern under uniform uniaxial tension (1.5 sigma_t along x, L = 8 cm): crack length
+// per area and the mean spacing of the parallel cracks (line intercepts along x) agree within
+// 15 % between 2500 and 10000 vertices. Measured (seeds 1, 3, 7; the queue ordered by the
+// overstress v+ / tau_i): 8.07 / 6.83 / 7.87 1/m on 2500 against 7.65 / 7.45 / 7.22 1/m on
+// 10000 (-5 %, +9 %, -8 %), spacing 0.125 / 0.144 / 0.128 m against 0.131 / 0.134 / 0.139 m.
+// With the queue ordered by v+ itself (force units, the thesis) the fine plate had 14-16 %
+// more length: the widest-spaced nodes failed first, not the most overstressed.
+// Negative control (checked, see the second half): the expert's raw toughness at the same
+// value (sigma_t x the coarse mesh's mean spacing) cracks the coarse plate and leaves the
+// fine one, whose v+ is half as large, with far less crack length: outside the 15 %.
+// About 10 s.
+TEST(CrackPhysics, UniaxialPatternDoesNotDependOnTheResolution) {
+    CrackParameters params = physical(StressSource::Type::directional);
+    if (const char* s = std::getenv("CRACK_SEED")) params.seed = std::strtoull(s, nullptr, 10);
     const Pattern coarse = crack(2500, params), fine = crack(10000, params);
     ASSERT_GT(coarse.lengthPerArea, 3.0);  // several cracks across the 1 m plate
     EXPECT_NEAR(fine.lengthPerArea / coarse.lengthPerArea, 1.0, 0.15);
@@ -185,5 +193,18 @@ TEST(CrackPhysics, DISABLED_UniaxialPatternDoesNotDependOnTheResolution) {
     const double xMin = kShadow * std::log(kLoad / (kLoad - kStrength));
     EXPECT_GT(coarse.spacingX, 0.8 * xMin);
     EXPECT_LT(coarse.spacingX, 2.5 * xMin);
-}
+    EXPECT_GT(fine.spacingX, 0.8 * xMin);
+    EXPECT_LT(fine.spacingX, 2.5 * xMin);
 
+    // Negative control: the raw threshold sigma_t x the coarse mesh's mean spacing [N/m].
+    const TriangleMesh coarseMesh = plate(2500);
+    const CrackSurface probe(coarseMesh, params);
+    double meanSpacing = 0.0;
+    for (int v = 0; v < probe.pointCount(); ++v) meanSpacing += probe.spacing(v) / probe.pointCount();
+    CrackParameters raw = params;
+    raw.tensileStrength = 0.0;
+    raw.toughness = kStrength * meanSpacing;
+    const Pattern rawCoarse = crack(2500, raw), rawFine = crack(10000, raw);
+    EXPECT_GT(rawCoarse.lengthPerArea, 3.0);
+    EXPECT_GT(std::abs(rawFine.lengthPerArea / rawCoarse.lengthPerArea - 1.0), 0.15);
+}

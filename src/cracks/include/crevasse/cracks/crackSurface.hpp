@@ -156,6 +156,14 @@ private:
     // The nodes whose eigenvalue bound of zeta passes their least threshold (iteration start).
     std::priority_queue<QueueEntry> candidateQueue(const std::vector<Mat3>& zeta);
     void flushArrestedTips();
+    // The queue's order: v+ itself with the raw toughness (the thesis), the overstress
+    // v+ / tau_i(n+) in physical units (the node whose stress across its crack plane is
+    // farthest above the strength fails first, not the node with the widest spacing).
+    // With the node's least threshold and the Gershgorin bound this is an upper bound.
+    double priority(int v, double value, double tau) const {
+        (void)v;
+        return params_.tensileStrength > 0.0 ? value / tau : value;
+    }
     int queueRank(int v) const { return params_.stressShadow > 0.0 && registry_.tips.count(v) ? 1 : 0; }
 
     // Set-up.
