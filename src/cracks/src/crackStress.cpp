@@ -148,8 +148,9 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool ar
             if (!allAround && !(std::abs(e.dot(d)) < std::sqrt(0.5) * x * std::sqrt(len2))) x = 1e300;
         }
         if (x > reach) x = 1e300;
-        if (x < shadowDistance_[t]) shadowDistance_[t] = x;
-        if (!(shadowDistance_[t] < 1e300)) return;
+        double& nearest = shadowDistance_[t][shadowBin(t, n)];
+        if (x < nearest) nearest = x;
+        if (!(x < 1e300) && !(*std::min_element(shadowDistance_[t].begin(), shadowDistance_[t].end()) < 1e300)) return;
         const Vec3 before = sigma_[t];
         applyShadow(t);
         // Only a real change sends the corners back to the queue.
@@ -158,18 +159,55 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool ar
     });
 }
 
+int CrackSurface::shadowBin(int t, const Vec3& normal) const {
+    const Vec3& a = shadowAxis_[t];
+    const Vec3 b = frames_[t].n.cross(a);
+    double angle = std::atan2(normal.dot(b), normal.dot(a));  // of the edge normal, mod 180 degrees
+    if (angle < 0.0) angle += kPi;
+    int bin = int(std::floor(angle / kPi * kShadowBins + 0.5));
+    return ((bin % kShadowBins) + kShadowBins) % kShadowBins;
+}
+
 void CrackSurface::applyShadow(int t) {
+    // Each family of cracks relieves the traction across itself: with n the main crack
+    // direction near the element (from shadowDirections_) and t along it, x_n the distance to
+    // the nearest crack edge whose normal lies within 45 degrees of n and x_t to the nearest
+    // one within 45 degrees of t,
+    //   s_nn -> (1 - exp(-x_n/L)) s_nn   (if s_nn > 0),   s_tt -> (1 - exp(-x_t/L)) s_tt   (if s_tt > 0),
+    //   s_nt -> (1 - exp(-x_n/L)) (1 - exp(-x_t/L)) s_nt   (each factor only where its normal stress is tensile).
+    // With one family (parallel cracks, a single crack) this is the single-crack shadow; in
+    // the corner where a crack meets another at a T both tractions go, so the stress inside
+    // a crack polygon is relieved in every direction.
     const Mat2 s = unpack(unshadowed_[t]);
     sigma_[t] = unshadowed_[t];
     const Eigen::SelfAdjointEigenSolver<Mat2> directions(shadowDirections_[t]);
-    const Vec2 nl = directions.eigenvectors().col(1);
     if (!(directions.eigenvalues()(1) > 0.0)) return;
+    const Vec2 nl = directions.eigenvectors().col(1);
     const Vec2 tl(-nl.y(), nl.x());
-    const double snn = nl.dot(s * nl), snt = nl.dot(s * tl);
-    if (!(snn > 0.0)) return;
-    const double keep = std::exp(-shadowDistance_[t] / params_.stressShadow);
-    const Mat2 traction = snn * nl * nl.transpose() + snt * (nl * tl.transpose() + tl * nl.transpose());
-    sigma_[t] = pack(s - keep * traction);
+    // Angle of n about the element's shadow axis, in bins.
+    const Vec3 nWorld = nl.x() * frames_[t].u + nl.y() * frames_[t].v;
+    const Vec3& a = shadowAxis_[t];
+    double angle = std::atan2(nWorld.dot(frames_[t].n.cross(a)), nWorld.dot(a)) / kPi * kShadowBins;
+    double xn = 1e300, xt = 1e300;
+    for (int k = 0; k < kShadowBins; ++k) {
+        double offset = std::fmod(std::abs(k - angle), double(kShadowBins));  // bins between n and bin k, mod 180 degrees
+        offset = std::min(offset, kShadowBins - offset);
+        if (offset <= 0.25 * kShadowBins) xn = std::min(xn, shadowDistance_[t][k]);
+        else xt = std::min(xt, shadowDistance_[t][k]);
+    }
+    double snn = nl.dot(s * nl), snt = nl.dot(s * tl), stt = tl.dot(s * tl);
+    const double L = params_.stressShadow;
+    if (snn > 0.0 && xn < 1e300) {
+        const double keep = 1.0 - std::exp(-xn / L);
+        snn *= keep;
+        snt *= keep;
+    }
+    if (stt > 0.0 && xt < 1e300) {
+        const double keep = 1.0 - std::exp(-xt / L);
+        stt *= keep;
+        snt *= keep;
+    }
+    sigma_[t] = pack(snn * nl * nl.transpose() + stt * tl * tl.transpose() + snt * (nl * tl.transpose() + tl * nl.transpose()));
 }
 
 void CrackSurface::flushShadows(bool all, std::vector<int>* touched) {

@@ -83,7 +83,11 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
         shadowGrid_ = PointGrid(shadowCell_);
         for (int t = 0; t < nT; ++t) addToShadowGrid(t);
         unshadowed_ = sigma_;
-        shadowDistance_.assign(nT, 1e300);
+        std::array<double, kShadowBins> far;
+        far.fill(1e300);
+        shadowDistance_.assign(nT, far);
+        shadowAxis_.resize(nT);
+        for (int t = 0; t < nT; ++t) shadowAxis_[t] = frames_[t].u;
         shadowDirections_.assign(nT, Mat2::Zero());
     }
 }

@@ -181,6 +181,7 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
                 if (child == t2) {
                     unshadowed_.emplace_back();
                     shadowDistance_.push_back(shadowDistance_[t]);
+                    shadowAxis_.push_back(shadowAxis_[t]);
                     shadowDirections_.push_back(Mat2::Zero());
                 }
                 unshadowed_[child] = pack(rotateIntoChild(parentUnshadowed, parentFrame, frames_[child]));

@@ -9,6 +9,8 @@
 #include "crevasse/retile/retile.hpp"
 #include "crevasse/testSupport/implicit.hpp"
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -41,6 +43,7 @@ TriangleMesh plate(int vertices) {
 constexpr double kStrength = 1e5;   // Pa
 constexpr double kShadow = 0.08;    // m
 constexpr double kLoad = 1.5 * kStrength;
+constexpr double kMinPolygonArea = 0.25 * kShadow * kShadow;  // m^2
 
 CrackParameters physical(StressSource::Type type) {
     CrackParameters p;
@@ -109,11 +112,15 @@ Pattern measure(const CrackSurface& c) {
             auto it = pointOf.find(keyOf(x));
             if (it != pointOf.end() && degree[it->second] >= 3) junctions[find(t)].insert(it->second);
         }
+    // A polygon is a piece of at least (L/2)^2: not a triangle cut out where cracks meet.
+    std::map<int, double> area;
+    for (int t = 0; t < int(tris.size()); ++t)
+        area[find(t)] += 0.5 * (pts[tris[t][1]] - pts[tris[t][0]]).cross(pts[tris[t][2]] - pts[tris[t][0]]).norm();
     double sides = 0.0;
     std::set<int> roots;
     for (int t = 0; t < int(tris.size()); ++t) roots.insert(find(t));
     for (int r : roots) {
-        if (touchesEdge.count(r) || roots.size() == 1) continue;
+        if (touchesEdge.count(r) || roots.size() == 1 || area[r] < kMinPolygonArea) continue;
         ++p.polygons;
         sides += junctions[r].size();
     }
@@ -207,4 +214,21 @@ TEST(CrackPhysics, UniaxialPatternDoesNotDependOnTheResolution) {
     const Pattern rawCoarse = crack(2500, raw), rawFine = crack(10000, raw);
     EXPECT_GT(rawCoarse.lengthPerArea, 3.0);
     EXPECT_GT(std::abs(rawFine.lengthPerArea / rawCoarse.lengthPerArea - 1.0), 0.15);
+}
+// NOT YET MET, so disabled: under isotropic tension (1.5 sigma_t, L = 8 cm) the mean number
+// of sides of the crack polygons should agree within 10 % between 2500 and 10000 vertices.
+// Measured (seeds 1, 3, 7, 11): no closed polygon forms at all on either mesh; the cracks are
+// isolated, 5-30 cm long, many ending in a short T (crack length per area 7.8-8.3 1/m on
+// 2500 vertices, 6.2-7.9 on 10000). The only "polygons" are single triangles cut out at
+// junctions (1e-5 to 2e-4 m^2), which the area floor below leaves out. (With the shadow of the
+// nearest crack only, before each crack family relieved its own traction, the plate shattered
+// into its triangles: 102 against 237 1/m, 2264 and 12082 "polygons", minutes of CPU.)
+// Run with --gtest_also_run_disabled_tests (about 10 s).
+TEST(CrackPhysics, DISABLED_IsotropicPolygonsDoNotDependOnTheResolution) {
+    CrackParameters params = physical(StressSource::Type::isotropic);
+    if (const char* s = std::getenv("CRACK_SEED")) params.seed = std::strtoull(s, nullptr, 10);
+    const Pattern coarse = crack(2500, params), fine = crack(10000, params);
+    ASSERT_GE(coarse.polygons, 10);
+    ASSERT_GE(fine.polygons, 10);
+    EXPECT_NEAR(fine.meanSides / coarse.meanSides, 1.0, 0.10);
 }

@@ -217,10 +217,15 @@ private:
     std::vector<std::uint32_t> shadowStamp_;
     std::uint32_t shadowVisit_ = 0;
     std::vector<std::array<int, 3>> pendingShadows_;  // (tip, a, b)
-    // Per element: the stress without shadow (frame), and the nearest crack edge's distance
+    // Per element: the stress without shadow (frame), the distance to the nearest crack edge
+    // for each of kShadowBins directions of the edge's normal (angle about shadowAxis_, a
+    // world tangent direction of the element, kept by its children, which lie in its plane),
     // and the crack directions near it.
+    static constexpr int kShadowBins = 8;  // 22.5 degrees each over 180
     std::vector<Vec3> unshadowed_;
-    std::vector<double> shadowDistance_;
+    std::vector<std::array<double, kShadowBins>> shadowDistance_;
+    std::vector<Vec3> shadowAxis_;
+    int shadowBin(int t, const Vec3& normal) const;
     std::vector<Mat2> shadowDirections_;  // sum of weight n n^T (frame) of the crack edges near it
     void applyShadow(int t);
     std::vector<Triangle> tris_;
