@@ -26,8 +26,8 @@ Grow surface cracks (Iben & O'Brien 2006, thesis chapter 3.3) on the triangle me
 (.off .obj .stl .ply .vtp) and write the cracked mesh to OUT (.vtp, or any mesh format).
 
 Options:
-  -dict FILE        parameters in OpenFOAM dictionary syntax (defaults: the thesis presets,
-                    isotropic stress 1); see below
+  -dict FILE        parameters in OpenFOAM dictionary syntax; see below (without -dict: the
+                    thesis presets, isotropic stress 1, toughness 0.02)
   -seed S           seed of the per-node toughness variation (overrides the dictionary)
   -openWidth W      move the two sides of every crack apart by W (overrides the dictionary)
   -cracks FILE      re-open a saved crack set on IN before growing (continue a run: IN is the
@@ -35,11 +35,15 @@ Options:
   -saveCracks FILE  write the crack set (points, crack edges, tips) as text
   -help             this text
 
-Dictionary keywords (all optional):
+Dictionary keywords (the threshold is required, exactly one of the two; all others optional):
+  tensileStrength 1e5;   the material's tensile strength sigma_t [Pa]: a node fails where the
+                         stress across its crack plane passes it, on any mesh spacing
+  toughness 0.02;        or the raw threshold on v+ [N/m] (about stress x edge length)
+  stressShadow 0.05;     L [m]: a crack relieves the traction across it as exp(-x/L)
   stress { type isotropic; magnitude 1; }            sigma = c I
   stress { type directional; direction (1 0 0); magnitude 1; }   cracks orthogonal to d
   stress { type field; field stress; scale 1; }      the input's per-triangle symmTensor
-  toughness 0.02;  iterations 150;  splitsPerIteration 6;  relaxationSteps 3;
+  iterations 150;  splitsPerIteration 6;  relaxationSteps 3;
   relaxationRate 0.005;  propagation 0.95;  snapAngle 15;  boundarySnapAngle 25;
   clampFactor 8;  toughnessVariation 0.05;  seed 0;  openWidth 0;
 

@@ -126,6 +126,11 @@ CrackParameters readParameters(const Dictionary& dict) {
     };
     for (const Check& c : checks)
         if (!c.ok) dict.fail(c.keyword, c.what);
+    // The threshold: a material's tensile strength [Pa], or the expert's raw toughness [N/m];
+    // exactly one of the two (both: the error above).
+    if (!dict.found("tensileStrength") && !dict.found("toughness"))
+        dict.fail("tensileStrength",
+                  "missing: give the material's tensileStrength [Pa] (or the raw threshold toughness [N/m])");
     validate(p);
     return p;
 }

@@ -65,10 +65,14 @@ expectError() {  # expectError "message part" args...
     grep -qF -- "$part" log || fail "message '$part' missing for: $* -> $(cat log)"
     ls out.vtp* > /dev/null 2>&1 && fail "output written for: $*"
 }
-printf 'stress { type field; }\n' > fieldDict
+printf 'stress { type field; }\ntoughness 0.03;\n' > fieldDict
 expectError "Error: grid.off: stress type field: the input has no symmetric-tensor field 'stress'" grid.off out.vtp -dict fieldDict
 printf 'iterations 3;\ntoughness 0;\n' > zeroDict
 expectError "Error: zeroDict: line 2: keyword 'toughness': must be > 0" grid.off out.vtp -dict zeroDict
+printf 'iterations 3;\nseed 2;\n' > neitherDict
+expectError "Error: neitherDict: line 1: keyword 'tensileStrength': missing: give the material's tensileStrength [Pa]" grid.off out.vtp -dict neitherDict
+printf 'toughness 0.03;\ntensileStrength 1e5;\n' > bothDict
+expectError "Error: bothDict: line 2: keyword 'tensileStrength': give either tensileStrength [Pa] or toughness [N/m], not both" grid.off out.vtp -dict bothDict
 printf 'toughness -1;\n' > negDict
 expectError "keyword 'toughness': must be > 0" grid.off out.vtp -dict negDict
 printf 'propagation 1.2;\n' > alphaDict

@@ -53,11 +53,11 @@ clampFactor 4; toughnessVariation 0; seed 42; openWidth 0.01;
     EXPECT_EQ(p.openWidth, 0.01);
 
     const CrackParameters field =
-        readParameters(Dictionary::parse("stress { type field; field sigma; scale 2; }", "d"));
+        readParameters(Dictionary::parse("stress { type field; field sigma; scale 2; } toughness 0.02;", "d"));
     EXPECT_EQ(field.stress.type, StressSource::Type::field);
     EXPECT_EQ(field.stress.fieldName, "sigma");
     EXPECT_EQ(field.stress.scale, 2.0);
-    const CrackParameters defaults = readParameters(Dictionary::parse("", "d"));
+    const CrackParameters defaults = readParameters(Dictionary::parse("toughness 0.02;", "d"));
     EXPECT_EQ(defaults.toughness, 0.02);
     EXPECT_EQ(defaults.propagation, 0.95);
     EXPECT_EQ(defaults.splitsPerIteration, 6);
@@ -92,7 +92,11 @@ TEST(CrackDictionary, ErrorsNameFileLineAndKeyword) {
     EXPECT_EQ(errorOf("clampFactor 0.5;"), "crackDict: line 1: keyword 'clampFactor': must be 0 (no clamp) or >= 1");
     EXPECT_EQ(errorOf("splitsPerIteration 0;"),
               "crackDict: line 1: keyword 'splitsPerIteration': 0 is out of range [1, 1000000]");
-    EXPECT_NO_THROW(readParameters(Dictionary::parse("clampFactor 0; // no clamp", "d")));
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("clampFactor 0; // no clamp\ntoughness 0.02;", "d")));
+    // The threshold: tensileStrength or toughness, exactly one.
+    EXPECT_EQ(errorOf("iterations 3;\nseed 1;"),
+              "crackDict: line 1: keyword 'tensileStrength': missing: give the material's tensileStrength [Pa] (or "
+              "the raw threshold toughness [N/m])");
     EXPECT_EQ(errorOf("toughness 0.1;\ntensileStrength 1e5;"),
               "crackDict: line 2: keyword 'tensileStrength': give either tensileStrength [Pa] or toughness [N/m], not both");
     EXPECT_EQ(errorOf("tensileStrength 0;"), "crackDict: line 1: keyword 'tensileStrength': must be > 0");
@@ -129,8 +133,8 @@ TEST(CrackDictionary, CountsHaveUpperBounds) {
     EXPECT_EQ(errorOf("iterations 100000;\nrelaxationSteps 10000;"),
               "crackDict: line 2: keyword 'relaxationSteps': iterations x relaxationSteps = 100000 x 10000 is more "
               "than 10000000 relaxation steps in all");
-    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 100000; relaxationSteps 100;", "d")));
-    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 1000; relaxationSteps 10000;", "d")));
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 100000; relaxationSteps 100; toughness 1;", "d")));
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("iterations 1000; relaxationSteps 10000; toughness 1;", "d")));
     CrackParameters p;
     p.iterations = 100001;
     EXPECT_THROW(validate(p), std::invalid_argument);
