@@ -6,6 +6,7 @@
 #include "crevasse/surface/fileIO.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>
@@ -72,8 +73,83 @@ void validate(const TriangleMesh& input, EdgeTable& edges, std::vector<std::vect
 
 using namespace retile;
 
-// New vertices carry the input's point data (interpolated on their triangle) and
-// triangle data (from the input triangle nearest to each new triangle's centre).
+// Per input vertex v: weights w_k over triangles T_k such that sum_k w_k f(T_k) is the value
+// at x_v of the linear function a + g . (x - x_v) (g in v's tangent plane, the area-weighted
+// normal) fitted by least squares, weights the triangles' areas, to values f(T_k) at their
+// centroids. The triangles are v's own; with fewer than 3 or a singular fit (collinear
+// centroids) those of its neighbours are added; the last resort is the area-weighted mean.
+struct VertexWeights {
+    std::vector<std::size_t> start;  // per vertex, into triangle/weight (size points + 1)
+    std::vector<int> triangle;
+    std::vector<double> weight;
+};
+
+VertexWeights vertexWeights(const SurfaceGeometry& g) {
+    const TriangleMesh& in = *g.mesh;
+    const std::size_t nP = in.points.size();
+    std::vector<std::vector<int>> star(nP);
+    for (std::size_t t = 0; t < in.triangles.size(); ++t)
+        for (int c : in.triangles[t]) star[c].push_back(int(t));
+    VertexWeights w;
+    w.start.assign(nP + 1, 0);
+    std::vector<int> ring;
+    std::vector<double> local;
+    for (std::size_t v = 0; v < nP; ++v) {
+        w.start[v] = w.triangle.size();
+        const Vec3& x = in.points[v];
+        Vec3 n = Vec3::Zero();
+        for (int t : star[v]) n += g.areas[t] * g.normals[t];
+        double starArea = 0.0;
+        for (int t : star[v]) starArea += g.areas[t];
+        const double scale = std::sqrt(std::max(starArea, 1e-300));  // the star's size: du, dv of order 1
+        ring = star[v];
+        bool solved = false;
+        for (int pass = 0; pass < 2 && !solved && !ring.empty(); ++pass) {
+            if (n.norm() > 0) {
+                const Vec3 nn = n.normalized();
+                const Vec3 e1 = nn.cross(std::abs(nn.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized();
+                const Vec3 e2 = nn.cross(e1);
+                // Normal equations M [a g1 g2] = sum A_k r_k f_k, r_k = (1, du, dv) (du, dv scaled by the star's size).
+                Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+                for (int t : ring) {
+                    const Vec3 d = triangleCentre(in, t) - x;
+                    const Eigen::Vector3d r(1.0, d.dot(e1) / scale, d.dot(e2) / scale);
+                    M += g.areas[t] * r * r.transpose();
+                }
+                const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+                if (ring.size() >= 3 && lu.rank() == 3 && lu.rcond() > 1e-8) {
+                    const Eigen::Vector3d row = lu.inverse().row(0).transpose();  // e_1^T M^-1
+                    for (int t : ring) {
+                        const Vec3 d = triangleCentre(in, t) - x;
+                        const Eigen::Vector3d r(1.0, d.dot(e1) / scale, d.dot(e2) / scale);
+                        w.triangle.push_back(t);
+                        w.weight.push_back(g.areas[t] * row.dot(r));
+                    }
+                    solved = true;
+                }
+            }
+            if (!solved && pass == 0) {  // add the neighbours' triangles
+                std::vector<int> wider = ring;
+                for (int t : ring)
+                    for (int c : in.triangles[t])
+                        for (int u : star[c]) wider.push_back(u);
+                std::sort(wider.begin(), wider.end());
+                wider.erase(std::unique(wider.begin(), wider.end()), wider.end());
+                ring.swap(wider);
+            }
+        }
+        if (!solved)
+            for (int t : star[v]) {
+                w.triangle.push_back(t);
+                w.weight.push_back(starArea > 0 ? g.areas[t] / starArea : 1.0 / double(star[v].size()));
+            }
+    }
+    w.start[nP] = w.triangle.size();
+    return w;
+}
+
+// New vertices carry the input's point data (interpolated on their triangle) and the new
+// triangles the input's triangle data (second order, see below).
 void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
                     const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex,
                     const std::vector<int>& sourceTriangle, TriangleMesh& out) {
@@ -107,23 +183,49 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
         }
     }
     if (!in.triangleData.empty()) {
-        // The input triangle nearest to each new triangle's centre, searched from its first corner.
+        // Triangle data (cell values, e.g. the sampled stress) are transferred second-order
+        // accurately, not copied from the nearest input triangle (first order: the value of
+        // a linear field at the input centroid, O(h) off):
+        //  1. each input vertex gets the value at its position of the linear function
+        //     f(x) = a + g . (x - x_v), g in the vertex's tangent plane, fitted by area-weighted
+        //     least squares to its triangles' values at their centroids (vertexWeights);
+        //     exact for a linear field on a plane, O(h^2) on a curved surface;
+        //  2. each output triangle gets the barycentric interpolation of these vertex values
+        //     at the point of the input surface nearest its centre: O(h^2) again.
+        // A test (Retile.TriangleDataTransferIsSecondOrder) checks a linear stress field on a
+        // sphere: within 1 % (L2), the error falling ~4x with the input spacing halved.
+        const VertexWeights weights = vertexWeights(g);
         std::vector<int> outSource(out.points.size(), -1);
         for (std::size_t m = 0; m < newIndex.size(); ++m)
             if (newIndex[m] >= 0) outSource[newIndex[m]] = sourceTriangle[m];
         LocalSurfaceSearch search(g);
         std::vector<int> nearest(out.triangles.size());
+        std::vector<Vec3> at(out.triangles.size());
         for (std::size_t t = 0; t < out.triangles.size(); ++t) {
             const Vec3 centre = triangleCentre(out, int(t));
             const int corner = out.triangles[t][0];
             const double reach = (centre - out.points[corner]).norm() * (1 + 1e-9) + 1e-12 * g.diagonal;
             nearest[t] = search.nearest(outSource[corner], centre, reach, nullptr);
+            const Vec3 b = barycentric(g, nearest[t], closestPointOnTriangle(g, nearest[t], centre));
+            // Closest point: the barycentric coordinates are in [0, 1] up to rounding.
+            const Vec3 clamped = b.cwiseMax(0.0);
+            at[t] = clamped / clamped.sum();
         }
         for (const auto& [name, field] : in.triangleData) {
             const int nc = field.components();
+            std::vector<double> vertexValue(in.points.size() * std::size_t(nc), 0.0);
+            for (std::size_t v = 0; v < in.points.size(); ++v)
+                for (std::size_t k = weights.start[v]; k < weights.start[v + 1]; ++k)
+                    for (int c = 0; c < nc; ++c)
+                        vertexValue[v * nc + c] += weights.weight[k] * field.values[std::size_t(weights.triangle[k]) * nc + c];
             Field f = makeField(field.kind, out.triangles.size());
-            for (std::size_t t = 0; t < out.triangles.size(); ++t)
-                for (int c = 0; c < nc; ++c) f.values[t * nc + c] = field.values[nearest[t] * nc + c];
+            for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+                const Triangle& tri = in.triangles[nearest[t]];
+                for (int c = 0; c < nc; ++c)
+                    f.values[t * nc + c] = at[t][0] * vertexValue[tri[0] * nc + c] +
+                                           at[t][1] * vertexValue[tri[1] * nc + c] +
+                                           at[t][2] * vertexValue[tri[2] * nc + c];
+            }
             out.triangleData[name] = std::move(f);
         }
     }

@@ -8,6 +8,7 @@
 #include "crevasse/surface/topology.hpp"
 #include "testSurfaces.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -256,6 +257,70 @@ TEST(Retile, PointDataIsInterpolated) {
     ASSERT_EQ(r.mesh.triangleData.at("x").values.size(), r.mesh.triangles.size());
     for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t)
         EXPECT_NEAR(r.mesh.triangleData.at("x").values[t], triangleCentre(r.mesh, int(t)).x(), 0.1);
+}
+
+// Stress transfer to the re-tiled mesh (issue 18): a linear stress field on a sphere,
+// sampled at the input triangles' centroids as foamFreeSurface samples a cell value, is
+// reproduced on a re-tiled mesh of 1500 vertices within 1 % (L2, area-weighted, relative to
+// the field's norm), and the error falls about 4x when the input spacing is halved (second
+// order). The reference is the field itself at the point of the sphere under each output
+// triangle's centre. Negative control (computed here, and the rule retile.cpp used before):
+// the value of the nearest input triangle is first order, its error falls only about 2x.
+// Measured: see the printed lines.
+TEST(Retile, TriangleDataTransferIsSecondOrder) {
+    // sigma(x) = s0 (A + B x + C y + D z), a symmetric tensor linear in position [Pa].
+    const double s0 = 1e5;  // 100 kPa, about the ice's crevassing tension
+    auto stress = [&](const Vec3& x, double* out) {
+        out[0] = s0 * (1.0 + 0.4 * x.x());            // xx
+        out[1] = s0 * (0.3 * x.y() - 0.2 * x.z());    // xy
+        out[2] = s0 * (0.1 + 0.2 * x.z());            // xz
+        out[3] = s0 * (0.8 - 0.3 * x.y());            // yy
+        out[4] = s0 * (0.25 * x.x());                 // yz
+        out[5] = s0 * (0.5 + 0.35 * x.z() - 0.1 * x.x());  // zz
+    };
+    struct Errors { double transfer, nearest; };
+    auto run = [&](int cells) {
+        TriangleMesh sphere = test::unitSphere(cells);
+        Field sigma = makeField(FieldKind::symmTensor, sphere.triangles.size());
+        for (std::size_t t = 0; t < sphere.triangles.size(); ++t) stress(triangleCentre(sphere, int(t)), &sigma.values[6 * t]);
+        sphere.triangleData["stress"] = sigma;
+        RetileOptions options;
+        options.vertices = 1500;
+        options.seed = 7;
+        const RetileResult r = retileSurface(sphere, options);
+        const std::vector<double>& got = r.mesh.triangleData.at("stress").values;
+        const SurfaceDistance onInput(sphere);
+        double err = 0.0, errNearest = 0.0, norm = 0.0;
+        for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
+            const Vec3 centre = triangleCentre(r.mesh, int(t));
+            const double area = 0.5 * (r.mesh.points[r.mesh.triangles[t][1]] - r.mesh.points[r.mesh.triangles[t][0]])
+                                          .cross(r.mesh.points[r.mesh.triangles[t][2]] - r.mesh.points[r.mesh.triangles[t][0]])
+                                          .norm();
+            double ref[6];
+            stress(centre.normalized(), ref);  // on the sphere, under the centre
+            int nearestTriangle = -1;
+            onInput.closestPoint(centre, &nearestTriangle);
+            const double* copy = &sigma.values[6 * std::size_t(nearestTriangle)];
+            for (int c = 0; c < 6; ++c) {
+                const double weight = (c == 0 || c == 3 || c == 5) ? 1.0 : 2.0;  // tensor norm
+                err += area * weight * std::pow(got[6 * t + c] - ref[c], 2);
+                errNearest += area * weight * std::pow(copy[c] - ref[c], 2);
+                norm += area * weight * ref[c] * ref[c];
+            }
+        }
+        const Errors e{std::sqrt(err / norm), std::sqrt(errNearest / norm)};
+        std::printf("  input %d cells (%zu triangles): L2 error %.3e, nearest-triangle copy %.3e\n", cells,
+                    sphere.triangles.size(), e.transfer, e.nearest);
+        return e;
+    };
+    const Errors coarse = run(16), fine = run(32);
+    EXPECT_LT(coarse.transfer, 0.01);
+    EXPECT_LT(fine.transfer, 0.01);
+    const double order = coarse.transfer / fine.transfer, orderNearest = coarse.nearest / fine.nearest;
+    std::printf("  error ratio for the input spacing halved: %.2f (nearest copy %.2f)\n", order, orderNearest);
+    EXPECT_GT(order, 3.0);  // second order: 4
+    EXPECT_LT(order, 6.0);
+    EXPECT_LT(orderNearest, 3.0);  // the known-wrong rule: first order (2)
 }
 
 TEST(RetileInput, NonManifoldEdgeIsNamed) {
