@@ -149,10 +149,10 @@ VertexWeights vertexWeights(const SurfaceGeometry& g) {
 }
 
 // New vertices carry the input's point data (interpolated on their triangle) and the new
-// triangles the input's triangle data (second order, see below).
+// triangles the input's triangle data (nearest input triangle, or second order, below).
 void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
                     const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex,
-                    const std::vector<int>& sourceTriangle, TriangleMesh& out) {
+                    const std::vector<int>& sourceTriangle, bool interpolate, TriangleMesh& out) {
     const TriangleMesh& in = *g.mesh;
     if (!in.pointData.empty()) {
         // Source of each output vertex: an old vertex kept, or an inserted point.
@@ -183,9 +183,9 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
         }
     }
     if (!in.triangleData.empty()) {
-        // Triangle data (cell values, e.g. the sampled stress) are transferred second-order
-        // accurately, not copied from the nearest input triangle (first order: the value of
-        // a linear field at the input centroid, O(h) off):
+        // Triangle data (cell values, e.g. the sampled stress): by default the value of the
+        // input triangle nearest each new triangle's centre (first order: a linear field's
+        // value at the input centroid, O(h) off); with interpolate, second order:
         //  1. each input vertex gets the value at its position of the linear function
         //     f(x) = a + g . (x - x_v), g in the vertex's tangent plane, fitted by area-weighted
         //     least squares to its triangles' values at their centroids (vertexWeights);
@@ -194,7 +194,7 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
         //     at the point of the input surface nearest its centre: O(h^2) again.
         // A test (Retile.TriangleDataTransferIsSecondOrder) checks a linear stress field on a
         // sphere: within 1 % (L2), the error falling ~4x with the input spacing halved.
-        const VertexWeights weights = vertexWeights(g);
+        const VertexWeights weights = interpolate ? vertexWeights(g) : VertexWeights{};
         std::vector<int> outSource(out.points.size(), -1);
         for (std::size_t m = 0; m < newIndex.size(); ++m)
             if (newIndex[m] >= 0) outSource[newIndex[m]] = sourceTriangle[m];
@@ -206,6 +206,7 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
             const int corner = out.triangles[t][0];
             const double reach = (centre - out.points[corner]).norm() * (1 + 1e-9) + 1e-12 * g.diagonal;
             nearest[t] = search.nearest(outSource[corner], centre, reach, nullptr);
+            if (!interpolate) continue;
             const Vec3 b = barycentric(g, nearest[t], closestPointOnTriangle(g, nearest[t], centre));
             // Closest point: the barycentric coordinates are in [0, 1] up to rounding.
             const Vec3 clamped = b.cwiseMax(0.0);
@@ -213,12 +214,18 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
         }
         for (const auto& [name, field] : in.triangleData) {
             const int nc = field.components();
-            std::vector<double> vertexValue(in.points.size() * std::size_t(nc), 0.0);
-            for (std::size_t v = 0; v < in.points.size(); ++v)
+            std::vector<double> vertexValue(interpolate ? in.points.size() * std::size_t(nc) : 0, 0.0);
+            for (std::size_t v = 0; interpolate && v < in.points.size(); ++v)
                 for (std::size_t k = weights.start[v]; k < weights.start[v + 1]; ++k)
                     for (int c = 0; c < nc; ++c)
                         vertexValue[v * nc + c] += weights.weight[k] * field.values[std::size_t(weights.triangle[k]) * nc + c];
             Field f = makeField(field.kind, out.triangles.size());
+            if (!interpolate) {  // the nearest input triangle's value
+                for (std::size_t t = 0; t < out.triangles.size(); ++t)
+                    for (int c = 0; c < nc; ++c) f.values[t * nc + c] = field.values[nearest[t] * nc + c];
+                out.triangleData[name] = std::move(f);
+                continue;
+            }
             for (std::size_t t = 0; t < out.triangles.size(); ++t) {
                 const Triangle& tri = in.triangles[nearest[t]];
                 for (int c = 0; c < nc; ++c)
@@ -418,7 +425,7 @@ RetileResult retileSurface(const TriangleMesh& input, const RetileOptions& optio
     std::vector<int> newIndex;
     result.mesh = mesh.compact(&newIndex);
     for (int slot : fixed.slot) result.fixedVertex.push_back(newIndex[inserted.vertexOfPoint[firstFixed + slot]]);
-    transferFields(g, points, inserted.vertexOfPoint, newIndex, sourceTriangle, result.mesh);
+    transferFields(g, points, inserted.vertexOfPoint, newIndex, sourceTriangle, options.interpolateTriangleData, result.mesh);
     lap("output");
     return result;
 }

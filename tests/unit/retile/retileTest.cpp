@@ -287,9 +287,13 @@ TEST(Retile, TriangleDataTransferIsSecondOrder) {
         RetileOptions options;
         options.vertices = 1500;
         options.seed = 7;
+        options.interpolateTriangleData = true;
         const RetileResult r = retileSurface(sphere, options);
+        RetileOptions copying = options;
+        copying.interpolateTriangleData = false;  // the default: nearest input triangle
+        const RetileResult rc = retileSurface(sphere, copying);
+        EXPECT_EQ(rc.mesh.triangles, r.mesh.triangles);  // the same mesh, only the data differ
         const std::vector<double>& got = r.mesh.triangleData.at("stress").values;
-        const SurfaceDistance onInput(sphere);
         double err = 0.0, errNearest = 0.0, norm = 0.0;
         for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
             const Vec3 centre = triangleCentre(r.mesh, int(t));
@@ -298,9 +302,7 @@ TEST(Retile, TriangleDataTransferIsSecondOrder) {
                                           .norm();
             double ref[6];
             stress(centre.normalized(), ref);  // on the sphere, under the centre
-            int nearestTriangle = -1;
-            onInput.closestPoint(centre, &nearestTriangle);
-            const double* copy = &sigma.values[6 * std::size_t(nearestTriangle)];
+            const double* copy = &rc.mesh.triangleData.at("stress").values[6 * t];
             for (int c = 0; c < 6; ++c) {
                 const double weight = (c == 0 || c == 3 || c == 5) ? 1.0 : 2.0;  // tensor norm
                 err += area * weight * std::pow(got[6 * t + c] - ref[c], 2);
