@@ -180,8 +180,8 @@ TEST(CrackPhysics, NodesFailAtTheTensileStrengthOnEveryResolution) {
 // The pattern under uniform uniaxial tension (1.5 sigma_t along x, L = 8 cm): crack length
 // per area and the mean spacing of the parallel cracks (line intercepts along x) agree within
 // 15 % between 2500 and 10000 vertices. Measured (seeds 1, 3, 7; the queue ordered by the
-// overstress v+ / tau_i): 8.07 / 6.83 / 7.87 1/m on 2500 against 7.65 / 7.45 / 7.22 1/m on
-// 10000 (-5 %, +9 %, -8 %), spacing 0.125 / 0.144 / 0.128 m against 0.131 / 0.134 / 0.139 m.
+// overstress v+ / tau_i): 8.07 / 6.83 / 7.85 1/m on 2500 against 7.65 / 7.45 / 7.22 1/m on
+// 10000 (-5 %, +9 %, -8 %), spacing 0.125 / 0.144 / 0.129 m against 0.131 / 0.134 / 0.139 m.
 // With the queue ordered by v+ itself (force units, the thesis) the fine plate had 14-16 %
 // more length: the widest-spaced nodes failed first, not the most overstressed.
 // Negative control (checked, see the second half): the expert's raw toughness at the same
