@@ -12,6 +12,7 @@
 #include "fvc.H"
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
+#include "bitSet.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -45,6 +46,91 @@ Foam::tensor skewExp(const Foam::tensor& K)
         b = (1 - Foam::cos(theta))/(theta*theta);
     }
     return tensor(I) + a*K + b*(K & K);
+}
+
+
+//- The pseudo-inverse of a symmetric positive semi-definite tensor (the
+//  normal matrix of a least-squares gradient): by cyclic Jacobi rotations,
+//  S = V diag(lambda) V^T, inverse sum_k v_k v_k^T/lambda_k over the
+//  eigenvalues above relTol times the largest. A direction without
+//  neighbours (the empty direction of a 2D mesh, the normal of a sheet one
+//  cell thick) gets no gradient instead of an infinite one. P is set to the
+//  projector onto the directions kept, sum_k v_k v_k^T.
+Foam::symmTensor pseudoInverse
+(
+    const Foam::symmTensor& S,
+    const Foam::scalar relTol,
+    Foam::symmTensor& P
+)
+{
+    using namespace Foam;
+    scalar a[3][3] =
+    {
+        {S.xx(), S.xy(), S.xz()},
+        {S.xy(), S.yy(), S.yz()},
+        {S.xz(), S.yz(), S.zz()}
+    };
+    scalar v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+    for (int sweep = 0; sweep < 50; ++sweep)
+    {
+        const scalar off = sqr(a[0][1]) + sqr(a[0][2]) + sqr(a[1][2]);
+        const scalar diag = sqr(a[0][0]) + sqr(a[1][1]) + sqr(a[2][2]);
+        if (off == 0 || off <= 1e-30*diag)
+        {
+            break;
+        }
+        for (int p = 0; p < 2; ++p)
+        {
+            for (int q = p + 1; q < 3; ++q)
+            {
+                if (a[p][q] == 0)
+                {
+                    continue;
+                }
+                // The rotation in the (p, q) plane that zeroes a[p][q]
+                const scalar theta = (a[q][q] - a[p][p])/(2*a[p][q]);
+                const scalar t =
+                    (theta >= 0 ? 1 : -1)
+                   /(mag(theta) + Foam::sqrt(sqr(theta) + 1));
+                const scalar c = 1/Foam::sqrt(sqr(t) + 1);
+                const scalar s = t*c;
+                for (int k = 0; k < 3; ++k)
+                {
+                    const scalar akp = a[k][p], akq = a[k][q];
+                    a[k][p] = c*akp - s*akq;
+                    a[k][q] = s*akp + c*akq;
+                }
+                for (int k = 0; k < 3; ++k)
+                {
+                    const scalar apk = a[p][k], aqk = a[q][k];
+                    a[p][k] = c*apk - s*aqk;
+                    a[q][k] = s*apk + c*aqk;
+                }
+                for (int k = 0; k < 3; ++k)
+                {
+                    const scalar vkp = v[k][p], vkq = v[k][q];
+                    v[k][p] = c*vkp - s*vkq;
+                    v[k][q] = s*vkp + c*vkq;
+                }
+            }
+        }
+    }
+
+    const scalar lambdaMax = max(max(a[0][0], a[1][1]), a[2][2]);
+    symmTensor inv(Zero);
+    P = Zero;
+    for (int k = 0; k < 3; ++k)
+    {
+        const scalar lambda = a[k][k];
+        if (lambda > 0 && lambda > relTol*lambdaMax)
+        {
+            const vector vk(v[0][k], v[1][k], v[2][k]);
+            inv += sqr(vk)/lambda;
+            P += sqr(vk);
+        }
+    }
+    return inv;
 }
 
 } // End anonymous namespace
@@ -124,6 +210,181 @@ Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
 Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceModulus() const
 {
     return faceMinimum(modulus_.field(), "modulusf");
+}
+
+
+Foam::tmp<Foam::volTensorField>
+Foam::elasticStrain::densePhaseGradU(const volVectorField& U) const
+{
+    // The gradient of the fvSchemes entry grad(U) (Gauss linear: exact for
+    // rigid motion) in the cells with dense phase all round, a copy (a
+    // cached gradient is not to be changed)
+    tmp<volTensorField> tgradU
+    (
+        new volTensorField("densePhaseGradU", fvc::grad(U))
+    );
+    volTensorField& gradU = tgradU.ref();
+
+    const volScalarField& alpha1 = alpha();
+    const scalarField& a = alpha1.primitiveField();
+    const vectorField& Ui = U.primitiveField();
+    const vectorField& C = mesh_.cellCentres();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+
+    // The surface cells: dense phase in the cell (alpha >= alphaMin) and
+    // less than all of it (alpha < 1 - alphaMin) in the cell or in one of
+    // its face neighbours (boundary values included)
+    scalarField minAlpha(a);
+    forAll(own, facei)
+    {
+        minAlpha[own[facei]] = min(minAlpha[own[facei]], a[nei[facei]]);
+        minAlpha[nei[facei]] = min(minAlpha[nei[facei]], a[own[facei]]);
+    }
+    forAll(alpha1.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& ap = alpha1.boundaryField()[patchi];
+        const labelUList& fc = ap.patch().faceCells();
+        const scalarField aN
+        (
+            ap.coupled() ? ap.patchNeighbourField()() : scalarField(ap)
+        );
+        forAll(fc, i)
+        {
+            minAlpha[fc[i]] = min(minAlpha[fc[i]], aN[i]);
+        }
+    }
+
+    bitSet surface(a.size());
+    forAll(a, celli)
+    {
+        surface.set
+        (
+            celli, a[celli] >= alphaMin && minAlpha[celli] < 1 - alphaMin
+        );
+    }
+    const bool any = surface.any();
+    if (!any)
+    {
+        return tgradU;
+    }
+
+    // Weighted least squares over the neighbours that hold dense phase:
+    // minimise sum_N w_N |U_N - U_P - d_N.G|^2, w_N = alpha_N/|d_N|^2,
+    // alpha_N >= alphaMin (air neighbours do not count), d_N = C_N - C_P
+    // (a boundary face: its centre and value). Normal equations
+    // (sum w d d) G = sum w d (U_N - U_P): exact for any linear velocity,
+    // so rigid translation and rotation still build no strain
+    symmTensorField dd(a.size(), Zero);
+    tensorField rhs(a.size(), Zero);
+
+    auto add = [&]
+    (
+        const label celli,
+        const vector& d,
+        const vector& dU,
+        const scalar alphaN
+    )
+    {
+        if (alphaN >= alphaMin)
+        {
+            const scalar w = min(alphaN, scalar(1))/magSqr(d);
+            dd[celli] += w*sqr(d);
+            rhs[celli] += w*(d*dU);
+        }
+    };
+
+    forAll(own, facei)
+    {
+        const label o = own[facei];
+        const label n = nei[facei];
+        const vector d(C[n] - C[o]);
+        if (surface[o])
+        {
+            add(o, d, Ui[n] - Ui[o], a[n]);
+        }
+        if (surface[n])
+        {
+            add(n, -d, Ui[o] - Ui[n], a[o]);
+        }
+    }
+
+    forAll(U.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        const fvPatchScalarField& ap = alpha1.boundaryField()[patchi];
+        const fvPatch& patch = Up.patch();
+        const labelUList& fc = patch.faceCells();
+
+        if (Up.coupled())
+        {
+            // Cell centre to the neighbour's cell centre (cyclic, processor)
+            const vectorField d(patch.delta());
+            const vectorField UN(Up.patchNeighbourField());
+            const scalarField aN(ap.patchNeighbourField());
+            forAll(fc, i)
+            {
+                if (surface[fc[i]])
+                {
+                    add(fc[i], d[i], UN[i] - Ui[fc[i]], aN[i]);
+                }
+            }
+        }
+        else
+        {
+            const vectorField& Cf = patch.Cf();
+            forAll(fc, i)
+            {
+                if (surface[fc[i]])
+                {
+                    add(fc[i], Cf[i] - C[fc[i]], Up[i] - Ui[fc[i]], ap[i]);
+                }
+            }
+        }
+    }
+
+    // Where the neighbours do not span every direction (a cell with one
+    // neighbour holding dense phase, a sheet one cell thick) only the
+    // derivatives along the directions they span are known: the gradient
+    // is projected on them on both sides, G <- P G P (P the projector on
+    // the spanned directions), so that D = P symm(G) P and the spin
+    // P skew(G) P hold only known components, and a rigid rotation (G
+    // skew) still builds no strain
+    tensorField& G = gradU.primitiveFieldRef();
+    for (const label celli : surface)
+    {
+        symmTensor P;
+        const symmTensor inv(pseudoInverse(dd[celli], 1e-9, P));
+        G[celli] = (inv & rhs[celli]) & P;
+    }
+    gradU.correctBoundaryConditions();
+
+    return tgradU;
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::elasticStrain::isochoricStrainRate(const volTensorField& gradU) const
+{
+    // D - tr(D)/n I_n over the n directions the mesh solves (3D: dev(D);
+    // 2D: plane strain, D_zz stays 0)
+    const Vector<label>& solved = mesh_.solutionD();
+    symmTensor In(Zero);
+    In.xx() = solved.x() == 1 ? 1 : 0;
+    In.yy() = solved.y() == 1 ? 1 : 0;
+    In.zz() = solved.z() == 1 ? 1 : 0;
+    const scalar n = max(mesh_.nSolutionD(), 1);
+
+    tmp<volSymmTensorField> tD
+    (
+        new volSymmTensorField("densePhaseD", symm(gradU))
+    );
+    symmTensorField& D = tD.ref().primitiveFieldRef();
+    forAll(D, celli)
+    {
+        D[celli] -= (tr(D[celli])/n)*In;
+    }
+    return tD;
 }
 
 
@@ -324,9 +585,11 @@ void Foam::elasticStrain::correct()
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
 
-    // The plain (Gauss linear) gradient: exact for rigid motion, so a
+    // The velocity gradient of the dense phase: one-sided (least squares
+    // over the neighbours that hold dense phase) in the surface cells, so
+    // the air exerts no elastic traction; exact for rigid motion, so a
     // rigidly moving or turning body builds no strain, at its surface too
-    const volTensorField gradU(fvc::grad(U));
+    const volTensorField gradU(densePhaseGradU(U));
 
     // 1. Co-rotation of the stored strain over the step
     if (objective_)
@@ -342,7 +605,7 @@ void Foam::elasticStrain::correct()
       + fvm::div(phi, E)
       - fvm::Sp(fvc::div(phi), E)
      ==
-        alpha1*symm(gradU)
+        alpha1*isochoricStrainRate(gradU)
     );
     EEqn.relax();
     EEqn.solve();

@@ -19,13 +19,21 @@ Description
     time), in this order:
     -# co-rotation (objective true): the old-time strain is turned with the
        material by the step's rotation, E0 <- R E0 R^T with
-       R = exp(Omega dt), Omega = skew(L), L_ij = du_i/dx_j (exact
-       Rodrigues formula, so a rigid rotation keeps |E| and builds no
-       strain);
+       R = exp(Omega dt), Omega = skew(L), L_ij = du_i/dx_j of the dense
+       phase (below; exact Rodrigues formula, so a rigid rotation keeps |E|
+       and builds no strain);
     -# transport and accumulation, one implicit Euler step of
            ddt(E) + div(phi, E) - Sp(div(phi), E) = alpha D,
        the convection scheme is div(phi,E) of fvSchemes (use a bounded one,
-       e.g. Gauss limitedLinear 1 or Gauss upwind);
+       e.g. Gauss limitedLinear 1 or Gauss upwind). D is the isochoric
+       strain rate of the dense phase: in the surface cells (alpha >=
+       alphaMin, and alpha < 1 - alphaMin in the cell or a face neighbour)
+       the velocity gradient is a least-squares one over the neighbours
+       that hold dense phase (weights alpha/|d|^2), so the air exerts no
+       elastic traction on the free surface; exact for linear velocities,
+       so rigid motion builds no strain. Elsewhere it is grad(U) of
+       fvSchemes. The trace over the solved directions is removed (the
+       material is incompressible);
     -# plastic flow rule, integrated exactly over the step (the direction of
        E is fixed under the rule): where |E| > k_yp
            |E| <- k_yp + (|E| - k_yp) exp(-k_yr dt),
@@ -131,6 +139,19 @@ class elasticStrain
 
         //- The smaller modulus of the two cells of each face
         tmp<surfaceScalarField> faceModulus() const;
+
+        //- The velocity gradient of the dense phase (OpenFOAM's layout,
+        //  du_j/dx_i): the gradient scheme's in cells with dense phase all
+        //  round, a least-squares gradient over the neighbours holding
+        //  dense phase (weights alpha/|d|^2) in the surface cells
+        tmp<volTensorField> densePhaseGradU(const volVectorField& U) const;
+
+        //- The strain rate without its volumetric part, D - tr(D)/n I_n
+        //  over the n solved directions: the material is incompressible
+        tmp<volSymmTensorField> isochoricStrainRate
+        (
+            const volTensorField& gradU
+        ) const;
 
         //- Turn E.oldTime() with the material over the step
         void rotate(const volTensorField& gradU);
