@@ -415,14 +415,16 @@ void Foam::elasticStrain::plasticFlow()
     volSymmTensorField& E = *EPtr_;
     const scalar decay = Foam::exp(-flowRate_*mesh_.time().deltaTValue());
 
+    // The rule acts on the deviator (Goktekin et al.): tr(E) does not flow
     symmTensorField& Ei = E.primitiveFieldRef();
     forAll(Ei, celli)
     {
-        const scalar magE = mag(Ei[celli]);
+        const symmTensor Ed(dev(Ei[celli]));
+        const scalar magEd = mag(Ed);
         const scalar kYp = yieldStrain_[celli];
-        if (magE > kYp)
+        if (magEd > kYp)
         {
-            Ei[celli] *= (kYp + (magE - kYp)*decay)/magE;
+            Ei[celli] -= (1 - (kYp + (magEd - kYp)*decay)/magEd)*Ed;
         }
     }
 }

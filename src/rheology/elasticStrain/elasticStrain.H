@@ -10,7 +10,8 @@ Description
     field "E", read from the start time when present, zero otherwise) is
     integrated by operator splitting,
 
-        dE/dt = D - k_yr max(0, |E| - k_yp) E/|E| - (grad E).u      (3.4)
+        dE/dt = D - k_yr max(0, |dev E| - k_yp) dev E/|dev E| - (grad E).u
+                                                                  (3.4)
 
     and its stress sigma_e = k_em E (3.5) enters the momentum equation of
     the dense phase (3.6).
@@ -34,10 +35,14 @@ Description
        so rigid motion builds no strain. Elsewhere it is grad(U) of
        fvSchemes. The trace over the solved directions is removed (the
        material is incompressible);
-    -# plastic flow rule, integrated exactly over the step (the direction of
-       E is fixed under the rule): where |E| > k_yp
-           |E| <- k_yp + (|E| - k_yp) exp(-k_yr dt),
-       stable for any k_yr dt;
+    -# plastic flow rule on the deviator (Goktekin et al.; tr E does not
+       flow), integrated exactly over the step (the direction of dev E is
+       fixed under the rule): where |dev E| > k_yp
+           |dev E| <- k_yp + (|dev E| - k_yp) exp(-k_yr dt),
+       stable for any k_yr dt. In simple shear the material yields at the
+       shear stress k_em k_yp/sqrt(2) (|.| the Frobenius norm), and in
+       steady shear flow carries tau = k_em k_yp/sqrt(2) + k_em/(2 k_yr)
+       du/dy (a Bingham material; docs/elasticity.md);
     -# E = 0 where the dense phase is absent (alpha < 1e-3).
 
     The stress of the dense phase is alpha k_em E ("sigmaE", written with
@@ -70,8 +75,11 @@ Description
     {
         active      true;
         modulus     2e5;    // k_em [Pa]    (> 0), or a Function1 of T
-        yieldStrain 0.05;   // k_yp [-]     (>= 0), or a Function1 of T
-        flowRate    20;     // k_yr [1/s]   (>= 0)
+        yieldStrain 0.05;   // k_yp [-]     (>= 0), or a Function1 of T:
+                            // |dev E| at yield; simple-shear yield
+                            // stress k_em k_yp/sqrt(2) (here 7.1 kPa)
+        flowRate    20;     // k_yr [1/s]   (>= 0): plastic viscosity
+                            // k_em/(2 k_yr) in steady shear
         objective   true;   // co-rotational (objective) update, default true
         bothSidesDiffusion true;  // stabilisation of the momentum coupling
     }

@@ -15,7 +15,8 @@ Description
     {
         active      false;
         modulus     2e5;    // k_em [Pa]          (> 0)
-        yieldStrain 0.05;   // k_yp [-]           (>= 0)
+        yieldStrain 0.05;   // k_yp [-]           (>= 0): |dev E| at yield,
+                            // simple-shear yield stress k_em k_yp/sqrt(2)
         flowRate    20;     // k_yr [1/s]         (>= 0)
         objective   true;   // co-rotational update of the stored strain
     }
