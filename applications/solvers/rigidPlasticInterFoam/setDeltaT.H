@@ -1,5 +1,6 @@
 // Adaptive time step: interFoam's limits (maxCo, maxAlphaCo, growth at most
-// 20% per step) and the rheology's own (the elastic wave speed, maxElasticCo)
+// 20% per step) and the rheology's own (the elastic wave speed, maxElasticCo);
+// a fixed step (adjustTimeStep no) is checked against the rheology's limits
 if (adjustTimeStep)
 {
     scalar maxDeltaTFact =
@@ -16,4 +17,9 @@ if (adjustTimeStep)
     runTime.setDeltaT(min(deltaTFact*runTime.deltaTValue(), maxDeltaT));
 
     Info<< "deltaT = " <<  runTime.deltaTValue() << endl;
+}
+else if (rheology.active())
+{
+    // A fixed step above the rheology's stability limit is refused
+    rheology.checkFixedDeltaT();
 }

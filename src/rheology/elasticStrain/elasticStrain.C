@@ -640,23 +640,23 @@ void Foam::elasticStrain::correct()
 }
 
 
-Foam::scalar Foam::elasticStrain::deltaTFactor() const
+Foam::scalar Foam::elasticStrain::maxElasticCo() const
 {
-    if (!active_)
-    {
-        return GREAT;
-    }
-
-    const scalar maxElasticCo =
+    const scalar maxCo =
         mesh_.time().controlDict().getOrDefault<scalar>("maxElasticCo", 0.5);
 
-    if (maxElasticCo <= 0)
+    if (maxCo <= 0)
     {
         FatalIOErrorInFunction(mesh_.time().controlDict())
-            << "maxElasticCo must be positive, not " << maxElasticCo
+            << "maxElasticCo must be positive, not " << maxCo
             << exit(FatalIOError);
     }
+    return maxCo;
+}
 
+
+Foam::scalar Foam::elasticStrain::courantNumber() const
+{
     const volScalarField& alpha1 = alpha();
     const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
 
@@ -682,7 +682,47 @@ Foam::scalar Foam::elasticStrain::deltaTFactor() const
 
     Info<< "Elastic Courant Number max: " << maxCo << endl;
 
-    return maxElasticCo/(maxCo + SMALL);
+    return maxCo;
+}
+
+
+Foam::scalar Foam::elasticStrain::deltaTFactor() const
+{
+    if (!active_)
+    {
+        return GREAT;
+    }
+
+    const scalar maxCo = maxElasticCo();
+    return maxCo/(courantNumber() + SMALL);
+}
+
+
+void Foam::elasticStrain::checkFixedDeltaT() const
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    // Explicit elasticity is unstable above the limit: a fixed step that
+    // exceeds it is refused, not run into a blow-up
+    const scalar maxCo = maxElasticCo();
+    const scalar Co = courantNumber();
+    if (Co > maxCo)
+    {
+        const scalar dt = mesh_.time().deltaTValue();
+        FatalIOErrorInFunction(mesh_.time().controlDict())
+            << "The fixed time step deltaT " << dt << " s (adjustTimeStep no)"
+            << " gives an elastic Courant number " << Co
+            << ", above maxElasticCo " << maxCo << " in "
+            << mesh_.time().controlDict().name() << nl
+            << "    explicit elasticity is unstable there (the elastic wave"
+            << " would cross more than a cell per step): set deltaT below "
+            << dt*maxCo/Co << " s, or 'adjustTimeStep yes;', or raise"
+            << " maxElasticCo if you know the case is stable"
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -67,7 +67,8 @@ Description
     Time step: the elastic Courant number
         Co_e = 0.5 c_e dt sum_faces|S_f| / V,   c_e = sqrt(alpha k_em / rho)
     is kept below maxElasticCo (system/controlDict, default 0.5) when
-    adjustTimeStep is on.
+    adjustTimeStep is on; with a fixed step above it the solver stops with
+    a FatalIOError naming maxElasticCo and controlDict.
 
     Dictionary (sub-dictionary 'elasticity' of constant/rheologyProperties):
     \verbatim
@@ -229,9 +230,22 @@ public:
         //- After the PIMPLE loop: the strain update of eq 3.4
         void correct();
 
+        //- maxElasticCo of system/controlDict (default 0.5; > 0, or a
+        //  FatalIOError)
+        scalar maxElasticCo() const;
+
+        //- The largest elastic Courant number of the present time step
+        //  (printed)
+        scalar courantNumber() const;
+
         //- Largest factor by which the time step may change for the
         //  elastic Courant number limit maxElasticCo
         scalar deltaTFactor() const;
+
+        //- With a fixed time step (adjustTimeStep no): a FatalIOError
+        //  naming maxElasticCo and controlDict when the step's elastic
+        //  Courant number is above maxElasticCo
+        void checkFixedDeltaT() const;
 
         //- Evaluate the temperature-dependent parameters from T
         void updateParameters(const volScalarField& T);

@@ -512,6 +512,15 @@ Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
 }
 
 
+void Foam::rigidPlasticRheology::checkFixedDeltaT() const
+{
+    if (elasticity_->active())
+    {
+        elasticity_->checkFixedDeltaT();
+    }
+}
+
+
 bool Foam::rigidPlasticRheology::read()
 {
     bool changed = false;

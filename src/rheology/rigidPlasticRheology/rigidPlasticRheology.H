@@ -267,6 +267,10 @@ public:
             //  rheology's stability limits (e.g. maxElasticCo); GREAT if none
             scalar deltaTFactor() const;
 
+            //- With a fixed time step: stop (FatalIOError) when the step is
+            //  above a stability limit of the rheology (maxElasticCo)
+            void checkFixedDeltaT() const;
+
             //- Re-read after a change of the file (runTimeModifiable)
             virtual bool read();
 };
