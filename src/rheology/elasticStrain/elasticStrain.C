@@ -263,8 +263,8 @@ Foam::elasticStrain::densePhaseGradU(const volVectorField& U) const
             celli, a[celli] >= alphaMin && minAlpha[celli] < 1 - alphaMin
         );
     }
-    const bool any = surface.any();
-    if (!any)
+    // (over all processors: the boundary update below communicates)
+    if (!returnReduce(surface.any(), orOp<bool>()))
     {
         return tgradU;
     }
@@ -637,6 +637,15 @@ void Foam::elasticStrain::correct()
 
     Info<< "Elastic strain: max |E| = " << gMax(mag(E.primitiveField())())
         << endl;
+}
+
+
+void Foam::elasticStrain::updateStress()
+{
+    if (active_)
+    {
+        *sigmaPtr_ = stress();
+    }
 }
 
 

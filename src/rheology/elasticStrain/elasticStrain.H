@@ -227,8 +227,13 @@ public:
         //  solver subtracts from the left-hand side
         tmp<fvVectorMatrix> divStress(volVectorField& U) const;
 
-        //- After the PIMPLE loop: the strain update of eq 3.4
+        //- After the PIMPLE loop and the rigid projection: the strain update
+        //  of eq 3.4
         void correct();
+
+        //- Recompute the written stress sigmaE from E (after a change of E
+        //  outside correct(), e.g. its release across cracks)
+        void updateStress();
 
         //- maxElasticCo of system/controlDict (default 0.5; > 0, or a
         //  FatalIOError)

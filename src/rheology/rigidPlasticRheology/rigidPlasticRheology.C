@@ -404,9 +404,6 @@ void Foam::rigidPlasticRheology::solveTemperature
 
 void Foam::rigidPlasticRheology::correct()
 {
-    // elasticity: strain update (eq 3.4)
-    elasticity_->correct();
-
     // Surface cracks: no cohesion in the cells they cut, no elastic strain
     // across them, no rigid body across them
     if (cracks_->active())
@@ -426,6 +423,8 @@ void Foam::rigidPlasticRheology::correct()
         cracks_->cutCohesion(c);
         if (elasticity_->active())
         {
+            // The stored strain, released across the cracks of this step
+            // before the rigid test takes its stress
             cracks_->releaseElasticStrain
             (
                 mesh_.lookupObjectRef<volSymmTensorField>("E")
@@ -437,7 +436,9 @@ void Foam::rigidPlasticRheology::correct()
     const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
     const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
 
-    // Rigid regions (thesis 2.5.2.5): after the pressure correction
+    // Rigid regions (thesis 2.5.2.5): after the pressure correction. The
+    // test takes the elastic stress of the stored strain, the stress the
+    // momentum equation of this step applied (elasticStrain::divStress)
     if (rigidity_->active())
     {
         volVectorField& U = mesh_.lookupObjectRef<volVectorField>("U");
@@ -451,6 +452,20 @@ void Foam::rigidPlasticRheology::correct()
           : rigidity_->strainRateStress(U, rho)
         );
         rigidity_->correct(U, phi, rho, p, tau());
+    }
+
+    // elasticity: strain update (eq 3.4) from the velocity and flux after
+    // the rigid projection, so that a rigid body stores no strain from the
+    // motion the projection discarded
+    elasticity_->correct();
+    if (cracks_->active() && elasticity_->active())
+    {
+        // and none across the cracks from this step's rate either
+        cracks_->releaseElasticStrain
+        (
+            mesh_.lookupObjectRef<volSymmTensorField>("E")
+        );
+        elasticity_->updateStress();
     }
 
     const volScalarField& alpha =

@@ -92,8 +92,12 @@ Description
     - divStress(U): the rheology's stresses in the momentum equation;
     - solveTemperature(alphaPhi): after the PIMPLE loop, the energy
       equation and the parameters from the new T (TEqn.H);
-    - correct(): then update the elastic strain and project the rigid
-      regions.
+    - correct(): then, in this order, the cracks (cohesion cut, elastic
+      strain released across them), the rigid regions (their test with
+      the elastic stress of the stored strain, the stress this step's
+      momentum equation applied; the projection of U and phi), and the
+      elastic strain update from the projected U and phi, so that a rigid
+      body stores no strain from the motion the projection discarded.
 
 SourceFiles
     rigidPlasticRheology.C
