@@ -415,16 +415,32 @@ void Foam::elasticStrain::plasticFlow()
     volSymmTensorField& E = *EPtr_;
     const scalar decay = Foam::exp(-flowRate_*mesh_.time().deltaTValue());
 
-    // The rule acts on the deviator (Goktekin et al.): tr(E) does not flow
     symmTensorField& Ei = E.primitiveFieldRef();
-    forAll(Ei, celli)
+    if (deviatoricFlow_)
     {
-        const symmTensor Ed(dev(Ei[celli]));
-        const scalar magEd = mag(Ed);
-        const scalar kYp = yieldStrain_[celli];
-        if (magEd > kYp)
+        // On the deviator (Goktekin et al.): tr(E) does not flow
+        forAll(Ei, celli)
         {
-            Ei[celli] -= (1 - (kYp + (magEd - kYp)*decay)/magEd)*Ed;
+            const symmTensor Ed(dev(Ei[celli]));
+            const scalar magEd = mag(Ed);
+            const scalar kYp = yieldStrain_[celli];
+            if (magEd > kYp)
+            {
+                Ei[celli] -= (1 - (kYp + (magEd - kYp)*decay)/magEd)*Ed;
+            }
+        }
+    }
+    else
+    {
+        // On E (the thesis' eq 3.4 as written)
+        forAll(Ei, celli)
+        {
+            const scalar magE = mag(Ei[celli]);
+            const scalar kYp = yieldStrain_[celli];
+            if (magE > kYp)
+            {
+                Ei[celli] *= (kYp + (magE - kYp)*decay)/magE;
+            }
         }
     }
 }
@@ -454,6 +470,8 @@ Foam::elasticStrain::elasticStrain
     flowRate_(0),
     objective_(true),
     bothSidesDiffusion_(true),
+    densePhaseStrainRate_(false),
+    deviatoricFlow_(false),
     EPtr_(),
     sigmaPtr_()
 {
@@ -472,7 +490,9 @@ Foam::wordList Foam::elasticStrain::keywords()
         "yieldStrain", "yieldStrainCoeffs",
         "flowRate",
         "objective",
-        "bothSidesDiffusion"
+        "bothSidesDiffusion",
+        "densePhaseStrainRate",
+        "deviatoricFlow"
     };
 }
 
@@ -492,6 +512,9 @@ void Foam::elasticStrain::read
     objective_ = dict.getOrDefault<Switch>("objective", true);
     bothSidesDiffusion_ =
         dict.getOrDefault<Switch>("bothSidesDiffusion", true);
+    densePhaseStrainRate_ =
+        dict.getOrDefault<Switch>("densePhaseStrainRate", false);
+    deviatoricFlow_ = dict.getOrDefault<Switch>("deviatoricFlow", false);
 
     if (active_)
     {
@@ -587,11 +610,27 @@ void Foam::elasticStrain::correct()
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
 
-    // The velocity gradient of the dense phase: one-sided (least squares
-    // over the neighbours that hold dense phase) in the surface cells, so
-    // the air exerts no elastic traction; exact for rigid motion, so a
-    // rigidly moving or turning body builds no strain, at its surface too
-    const volTensorField gradU(densePhaseGradU(U));
+    // densePhaseStrainRate: the velocity gradient of the dense phase,
+    // one-sided (least squares over the neighbours that hold dense phase) in
+    // the surface cells, so the air exerts no elastic traction. Otherwise
+    // the mixture's (the plain gradient scheme, Gauss linear). Both are
+    // exact for rigid motion, so a rigidly moving or turning body builds no
+    // strain. deviatoricFlow: the strain rate accumulated is the isochoric
+    // part (the trace of either gradient in the interface cells is no
+    // volume change of the incompressible material, and the flow rule on
+    // dev E would never release it); otherwise symm(grad U)
+    const volTensorField gradU
+    (
+        densePhaseStrainRate_
+      ? densePhaseGradU(U)
+      : tmp<volTensorField>(new volTensorField("gradU", fvc::grad(U)))
+    );
+    const volSymmTensorField D
+    (
+        deviatoricFlow_
+      ? isochoricStrainRate(gradU)
+      : tmp<volSymmTensorField>(new volSymmTensorField("D", symm(gradU)))
+    );
 
     // 1. Co-rotation of the stored strain over the step
     if (objective_)
@@ -607,7 +646,7 @@ void Foam::elasticStrain::correct()
       + fvm::div(phi, E)
       - fvm::Sp(fvc::div(phi), E)
      ==
-        alpha1*isochoricStrainRate(gradU)
+        alpha1*D
     );
     EEqn.relax();
     EEqn.solve();

@@ -10,10 +10,10 @@ Description
     field "E", read from the start time when present, zero otherwise) is
     integrated by operator splitting,
 
-        dE/dt = D - k_yr max(0, |dev E| - k_yp) dev E/|dev E| - (grad E).u
-                                                                  (3.4)
+        dE/dt = D - k_yr max(0, |E| - k_yp) E/|E| - (grad E).u      (3.4)
 
-    and its stress sigma_e = k_em E (3.5) enters the momentum equation of
+    or, with deviatoricFlow true, the rule on dev E (Goktekin et al.),
+    k_yr max(0, |dev E| - k_yp) dev E/|dev E|, and its stress sigma_e = k_em E (3.5) enters the momentum equation of
     the dense phase (3.6).
 
     One step of correct(), after the PIMPLE loop (U, phi, alpha at the new
@@ -26,18 +26,22 @@ Description
     -# transport and accumulation, one implicit Euler step of
            ddt(E) + div(phi, E) - Sp(div(phi), E) = alpha D,
        the convection scheme is div(phi,E) of fvSchemes (use a bounded one,
-       e.g. Gauss limitedLinear 1 or Gauss upwind). D is the isochoric
-       strain rate of the dense phase: in the surface cells (alpha >=
+       e.g. Gauss limitedLinear 1 or Gauss upwind). With
+       deviatoricFlow true D is the isochoric strain rate (the trace over
+       the solved directions removed: the material is incompressible),
+       otherwise symm(grad U). With densePhaseStrainRate true the gradient
+       is the dense phase's: in the surface cells (alpha >=
        alphaMin, and alpha < 1 - alphaMin in the cell or a face neighbour)
        the velocity gradient is a least-squares one over the neighbours
        that hold dense phase (weights alpha/|d|^2), so the air exerts no
        elastic traction on the free surface; exact for linear velocities,
        so rigid motion builds no strain. Elsewhere it is grad(U) of
-       fvSchemes. The trace over the solved directions is removed (the
-       material is incompressible);
-    -# plastic flow rule on the deviator (Goktekin et al.; tr E does not
-       flow), integrated exactly over the step (the direction of dev E is
-       fixed under the rule): where |dev E| > k_yp
+       fvSchemes. By default (false) the gradient is the mixture's, grad U
+       of fvSchemes, whose surface cells see the air's velocity;
+    -# plastic flow rule, on the deviator with deviatoricFlow true
+       (Goktekin et al.; tr E does not flow), on E by default, integrated
+       exactly over the step (the direction of dev E, or E, is fixed under
+       the rule): where |dev E| > k_yp
            |dev E| <- k_yp + (|dev E| - k_yp) exp(-k_yr dt),
        stable for any k_yr dt. In simple shear the material yields at the
        shear stress k_em k_yp/sqrt(2) (|.| the Frobenius norm), and in
@@ -83,6 +87,12 @@ Description
                             // k_em/(2 k_yr) in steady shear
         objective   true;   // co-rotational (objective) update, default true
         bothSidesDiffusion true;  // stabilisation of the momentum coupling
+        densePhaseStrainRate false; // true: the strain rate of the dense
+                            // phase (traction-free free surface, isochoric);
+                            // false (default): the mixture's
+        deviatoricFlow false;     // true: the flow rule on dev E and the
+                            // isochoric strain rate; false (default): the
+                            // rule on |E| and symm(grad U)
     }
     \endverbatim
 
@@ -128,6 +138,14 @@ class elasticStrain
 
         //- Both-sides diffusion in the momentum equation
         bool bothSidesDiffusion_;
+
+        //- The strain rate of the dense phase (one-sided at the surface,
+        //  isochoric) instead of the mixture's
+        bool densePhaseStrainRate_;
+
+        //- The flow rule on dev E and the isochoric strain rate, instead
+        //  of the rule on |E| and symm(grad U)
+        bool deviatoricFlow_;
 
         //- The elastic strain E (made when active)
         autoPtr<volSymmTensorField> EPtr_;
@@ -215,6 +233,8 @@ public:
         scalar flowRate() const { return flowRate_; }
         bool objective() const { return objective_; }
         bool bothSidesDiffusion() const { return bothSidesDiffusion_; }
+        bool densePhaseStrainRate() const { return densePhaseStrainRate_; }
+        bool deviatoricFlow() const { return deviatoricFlow_; }
 
         //- The elastic strain (only when active)
         const volSymmTensorField& E() const;
