@@ -19,6 +19,9 @@ Description
                             // simple-shear yield stress k_em k_yp/sqrt(2)
         flowRate    20;     // k_yr [1/s]         (>= 0)
         objective   true;   // co-rotational update of the stored strain
+        densePhaseStrainRate false; // the dense phase's strain rate at the
+                            // surface (traction-free), default the mixture's
+        deviatoricFlow false;       // the flow rule on dev E, isochoric rate
     }
 
     rigidity                // Mohr-Coulomb rigid regions
