@@ -12,24 +12,41 @@ Description
 
         dE/dt = D - k_yr max(0, |E| - k_yp) E/|E| - (grad E).u      (3.4)
 
-    and its stress sigma_e = k_em E (3.5) enters the momentum equation of
+    or, with deviatoricFlow true, the rule on dev E (Goktekin et al.),
+    k_yr max(0, |dev E| - k_yp) dev E/|dev E|, and its stress sigma_e = k_em E (3.5) enters the momentum equation of
     the dense phase (3.6).
 
     One step of correct(), after the PIMPLE loop (U, phi, alpha at the new
     time), in this order:
     -# co-rotation (objective true): the old-time strain is turned with the
        material by the step's rotation, E0 <- R E0 R^T with
-       R = exp(Omega dt), Omega = skew(L), L_ij = du_i/dx_j (exact
-       Rodrigues formula, so a rigid rotation keeps |E| and builds no
-       strain);
+       R = exp(Omega dt), Omega = skew(L), L_ij = du_i/dx_j of the dense
+       phase (below; exact Rodrigues formula, so a rigid rotation keeps |E|
+       and builds no strain);
     -# transport and accumulation, one implicit Euler step of
            ddt(E) + div(phi, E) - Sp(div(phi), E) = alpha D,
        the convection scheme is div(phi,E) of fvSchemes (use a bounded one,
-       e.g. Gauss limitedLinear 1 or Gauss upwind);
-    -# plastic flow rule, integrated exactly over the step (the direction of
-       E is fixed under the rule): where |E| > k_yp
-           |E| <- k_yp + (|E| - k_yp) exp(-k_yr dt),
-       stable for any k_yr dt;
+       e.g. Gauss limitedLinear 1 or Gauss upwind). With
+       deviatoricFlow true D is the isochoric strain rate (the trace over
+       the solved directions removed: the material is incompressible),
+       otherwise symm(grad U). With densePhaseStrainRate true the gradient
+       is the dense phase's: in the surface cells (alpha >=
+       alphaMin, and alpha < 1 - alphaMin in the cell or a face neighbour)
+       the velocity gradient is a least-squares one over the neighbours
+       that hold dense phase (weights alpha/|d|^2), so the air exerts no
+       elastic traction on the free surface; exact for linear velocities,
+       so rigid motion builds no strain. Elsewhere it is grad(U) of
+       fvSchemes. By default (false) the gradient is the mixture's, grad U
+       of fvSchemes, whose surface cells see the air's velocity;
+    -# plastic flow rule, on the deviator with deviatoricFlow true
+       (Goktekin et al.; tr E does not flow), on E by default, integrated
+       exactly over the step (the direction of dev E, or E, is fixed under
+       the rule): where |dev E| > k_yp
+           |dev E| <- k_yp + (|dev E| - k_yp) exp(-k_yr dt),
+       stable for any k_yr dt. In simple shear the material yields at the
+       shear stress k_em k_yp/sqrt(2) (|.| the Frobenius norm), and in
+       steady shear flow carries tau = k_em k_yp/sqrt(2) + k_em/(2 k_yr)
+       du/dy (a Bingham material; docs/elasticity.md);
     -# E = 0 where the dense phase is absent (alpha < 1e-3).
 
     The stress of the dense phase is alpha k_em E ("sigmaE", written with
@@ -54,7 +71,8 @@ Description
     Time step: the elastic Courant number
         Co_e = 0.5 c_e dt sum_faces|S_f| / V,   c_e = sqrt(alpha k_em / rho)
     is kept below maxElasticCo (system/controlDict, default 0.5) when
-    adjustTimeStep is on.
+    adjustTimeStep is on; with a fixed step above it the solver stops with
+    a FatalIOError naming maxElasticCo and controlDict.
 
     Dictionary (sub-dictionary 'elasticity' of constant/rheologyProperties):
     \verbatim
@@ -62,10 +80,19 @@ Description
     {
         active      true;
         modulus     2e5;    // k_em [Pa]    (> 0), or a Function1 of T
-        yieldStrain 0.05;   // k_yp [-]     (>= 0), or a Function1 of T
-        flowRate    20;     // k_yr [1/s]   (>= 0)
+        yieldStrain 0.05;   // k_yp [-]     (>= 0), or a Function1 of T:
+                            // |dev E| at yield; simple-shear yield
+                            // stress k_em k_yp/sqrt(2) (here 7.1 kPa)
+        flowRate    20;     // k_yr [1/s]   (>= 0): plastic viscosity
+                            // k_em/(2 k_yr) in steady shear
         objective   true;   // co-rotational (objective) update, default true
         bothSidesDiffusion true;  // stabilisation of the momentum coupling
+        densePhaseStrainRate false; // true: the strain rate of the dense
+                            // phase (traction-free free surface, isochoric);
+                            // false (default): the mixture's
+        deviatoricFlow false;     // true: the flow rule on dev E and the
+                            // isochoric strain rate; false (default): the
+                            // rule on |E| and symm(grad U)
     }
     \endverbatim
 
@@ -112,6 +139,14 @@ class elasticStrain
         //- Both-sides diffusion in the momentum equation
         bool bothSidesDiffusion_;
 
+        //- The strain rate of the dense phase (one-sided at the surface,
+        //  isochoric) instead of the mixture's
+        bool densePhaseStrainRate_;
+
+        //- The flow rule on dev E and the isochoric strain rate, instead
+        //  of the rule on |E| and symm(grad U)
+        bool deviatoricFlow_;
+
         //- The elastic strain E (made when active)
         autoPtr<volSymmTensorField> EPtr_;
 
@@ -131,6 +166,19 @@ class elasticStrain
 
         //- The smaller modulus of the two cells of each face
         tmp<surfaceScalarField> faceModulus() const;
+
+        //- The velocity gradient of the dense phase (OpenFOAM's layout,
+        //  du_j/dx_i): the gradient scheme's in cells with dense phase all
+        //  round, a least-squares gradient over the neighbours holding
+        //  dense phase (weights alpha/|d|^2) in the surface cells
+        tmp<volTensorField> densePhaseGradU(const volVectorField& U) const;
+
+        //- The strain rate without its volumetric part, D - tr(D)/n I_n
+        //  over the n solved directions: the material is incompressible
+        tmp<volSymmTensorField> isochoricStrainRate
+        (
+            const volTensorField& gradU
+        ) const;
 
         //- Turn E.oldTime() with the material over the step
         void rotate(const volTensorField& gradU);
@@ -185,6 +233,8 @@ public:
         scalar flowRate() const { return flowRate_; }
         bool objective() const { return objective_; }
         bool bothSidesDiffusion() const { return bothSidesDiffusion_; }
+        bool densePhaseStrainRate() const { return densePhaseStrainRate_; }
+        bool deviatoricFlow() const { return deviatoricFlow_; }
 
         //- The elastic strain (only when active)
         const volSymmTensorField& E() const;
@@ -197,12 +247,30 @@ public:
         //  solver subtracts from the left-hand side
         tmp<fvVectorMatrix> divStress(volVectorField& U) const;
 
-        //- After the PIMPLE loop: the strain update of eq 3.4
+        //- After the PIMPLE loop and the rigid projection: the strain update
+        //  of eq 3.4
         void correct();
+
+        //- Recompute the written stress sigmaE from E (after a change of E
+        //  outside correct(), e.g. its release across cracks)
+        void updateStress();
+
+        //- maxElasticCo of system/controlDict (default 0.5; > 0, or a
+        //  FatalIOError)
+        scalar maxElasticCo() const;
+
+        //- The largest elastic Courant number of the present time step
+        //  (printed)
+        scalar courantNumber() const;
 
         //- Largest factor by which the time step may change for the
         //  elastic Courant number limit maxElasticCo
         scalar deltaTFactor() const;
+
+        //- With a fixed time step (adjustTimeStep no): a FatalIOError
+        //  naming maxElasticCo and controlDict when the step's elastic
+        //  Courant number is above maxElasticCo
+        void checkFixedDeltaT() const;
 
         //- Evaluate the temperature-dependent parameters from T
         void updateParameters(const volScalarField& T);

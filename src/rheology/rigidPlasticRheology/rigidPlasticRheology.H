@@ -15,9 +15,13 @@ Description
     {
         active      false;
         modulus     2e5;    // k_em [Pa]          (> 0)
-        yieldStrain 0.05;   // k_yp [-]           (>= 0)
+        yieldStrain 0.05;   // k_yp [-]           (>= 0): |dev E| at yield,
+                            // simple-shear yield stress k_em k_yp/sqrt(2)
         flowRate    20;     // k_yr [1/s]         (>= 0)
         objective   true;   // co-rotational update of the stored strain
+        densePhaseStrainRate false; // the dense phase's strain rate at the
+                            // surface (traction-free), default the mixture's
+        deviatoricFlow false;       // the flow rule on dev E, isochoric rate
     }
 
     rigidity                // Mohr-Coulomb rigid regions
@@ -91,8 +95,12 @@ Description
     - divStress(U): the rheology's stresses in the momentum equation;
     - solveTemperature(alphaPhi): after the PIMPLE loop, the energy
       equation and the parameters from the new T (TEqn.H);
-    - correct(): then update the elastic strain and project the rigid
-      regions.
+    - correct(): then, in this order, the cracks (cohesion cut, elastic
+      strain released across them), the rigid regions (their test with
+      the elastic stress of the stored strain, the stress this step's
+      momentum equation applied; the projection of U and phi), and the
+      elastic strain update from the projected U and phi, so that a rigid
+      body stores no strain from the motion the projection discarded.
 
 SourceFiles
     rigidPlasticRheology.C
@@ -265,6 +273,10 @@ public:
             //- Largest factor by which the time step may change for the
             //  rheology's stability limits (e.g. maxElasticCo); GREAT if none
             scalar deltaTFactor() const;
+
+            //- With a fixed time step: stop (FatalIOError) when the step is
+            //  above a stability limit of the rheology (maxElasticCo)
+            void checkFixedDeltaT() const;
 
             //- Re-read after a change of the file (runTimeModifiable)
             virtual bool read();
