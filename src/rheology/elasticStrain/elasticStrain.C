@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "elasticStrain.H"
+#include "symmetricEigen.H"
 #include "faceMinimum.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
@@ -50,7 +51,7 @@ Foam::tensor skewExp(const Foam::tensor& K)
 
 
 //- The pseudo-inverse of a symmetric positive semi-definite tensor (the
-//  normal matrix of a least-squares gradient): by cyclic Jacobi rotations,
+//  normal matrix of a least-squares gradient): by symmetricEigen (Jacobi),
 //  S = V diag(lambda) V^T, inverse sum_k v_k v_k^T/lambda_k over the
 //  eigenvalues above relTol times the largest. A direction without
 //  neighbours (the empty direction of a 2D mesh, the normal of a sheet one
@@ -64,69 +65,19 @@ Foam::symmTensor pseudoInverse
 )
 {
     using namespace Foam;
-    scalar a[3][3] =
-    {
-        {S.xx(), S.xy(), S.xz()},
-        {S.xy(), S.yy(), S.yz()},
-        {S.xz(), S.yz(), S.zz()}
-    };
-    scalar v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    vector lambda;
+    tensor axes;
+    symmetricEigen(S, lambda, axes);
 
-    for (int sweep = 0; sweep < 50; ++sweep)
-    {
-        const scalar off = sqr(a[0][1]) + sqr(a[0][2]) + sqr(a[1][2]);
-        const scalar diag = sqr(a[0][0]) + sqr(a[1][1]) + sqr(a[2][2]);
-        if (off == 0 || off <= 1e-30*diag)
-        {
-            break;
-        }
-        for (int p = 0; p < 2; ++p)
-        {
-            for (int q = p + 1; q < 3; ++q)
-            {
-                if (a[p][q] == 0)
-                {
-                    continue;
-                }
-                // The rotation in the (p, q) plane that zeroes a[p][q]
-                const scalar theta = (a[q][q] - a[p][p])/(2*a[p][q]);
-                const scalar t =
-                    (theta >= 0 ? 1 : -1)
-                   /(mag(theta) + Foam::sqrt(sqr(theta) + 1));
-                const scalar c = 1/Foam::sqrt(sqr(t) + 1);
-                const scalar s = t*c;
-                for (int k = 0; k < 3; ++k)
-                {
-                    const scalar akp = a[k][p], akq = a[k][q];
-                    a[k][p] = c*akp - s*akq;
-                    a[k][q] = s*akp + c*akq;
-                }
-                for (int k = 0; k < 3; ++k)
-                {
-                    const scalar apk = a[p][k], aqk = a[q][k];
-                    a[p][k] = c*apk - s*aqk;
-                    a[q][k] = s*apk + c*aqk;
-                }
-                for (int k = 0; k < 3; ++k)
-                {
-                    const scalar vkp = v[k][p], vkq = v[k][q];
-                    v[k][p] = c*vkp - s*vkq;
-                    v[k][q] = s*vkp + c*vkq;
-                }
-            }
-        }
-    }
-
-    const scalar lambdaMax = max(max(a[0][0], a[1][1]), a[2][2]);
+    const scalar lambdaMax = cmptMax(lambda);
     symmTensor inv(Zero);
     P = Zero;
-    for (int k = 0; k < 3; ++k)
+    for (direction k = 0; k < 3; ++k)
     {
-        const scalar lambda = a[k][k];
-        if (lambda > 0 && lambda > relTol*lambdaMax)
+        if (lambda[k] > 0 && lambda[k] > relTol*lambdaMax)
         {
-            const vector vk(v[0][k], v[1][k], v[2][k]);
-            inv += sqr(vk)/lambda;
+            const vector vk(axes(k, 0), axes(k, 1), axes(k, 2));
+            inv += sqr(vk)/lambda[k];
             P += sqr(vk);
         }
     }
