@@ -37,25 +37,25 @@ namespace functionObjects
 namespace
 {
 
-// A fraction for the log, "none" where it is undefined (NaN)
-std::string fraction(const double f)
+// A number for the log with a fixed count of decimals: "0.015", never the
+// binary neighbour "0.014999999999999999" that a rounded double prints as
+std::string fixedDecimals(const double value, const int decimals)
 {
-    if (std::isnan(f))
-    {
-        return "none";
-    }
     std::ostringstream os;
-    os << std::fixed << std::setprecision(4) << f;
+    os << std::fixed << std::setprecision(decimals) << value;
     return os.str();
 }
 
-// Seconds to the millisecond, for the log: "0.015", never the binary
-// neighbour "0.014999999999999999" that a rounded double prints as
+// A fraction for the log, "none" where it is undefined (NaN)
+std::string fraction(const double f)
+{
+    return std::isnan(f) ? std::string("none") : fixedDecimals(f, 4);
+}
+
+// Seconds to the millisecond, for the log
 std::string ms(const Foam::scalar seconds)
 {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(3) << seconds;
-    return os.str();
+    return fixedDecimals(seconds, 3);
 }
 
 } // End anonymous namespace
@@ -380,7 +380,6 @@ void Foam::functionObjects::surfaceCracks::advectCrackPoints()
     {
         return;
     }
-    // A frame changes the crack points: the old cells are no start then
     // The crack points move with the dense phase: alpha U / alpha, so that
     // the air beside the surface (fast in a slump) does not drag them off it
     const volVectorField& U =
@@ -628,7 +627,6 @@ void Foam::functionObjects::surfaceCracks::writeFrame()
     (
         cpu.cpuTimeIncrement(), clock.timeIncrement()
     );
-    // The frame makes new crack points
 
     if (Pstream::master())
     {

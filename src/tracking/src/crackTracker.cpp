@@ -437,6 +437,12 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     stats.previousLength = m.hasState ? crackSetLength(m.cracks) : 0.0;
     stats.trackedPoints = m.hasState ? int(m.cracks.points.size()) : 0;
     stats.recall = stats.precision = std::numeric_limits<double>::quiet_NaN();
+    if (surface.empty()) {
+        stats.lostPoints = stats.trackedPoints;
+        dropAllCracks(time);
+        return frame;
+    }
+    stats.expectedEdgeLength = expectedEdgeLength(surfaceArea(surface), s.retile.vertices);
     // The previous cracks as line cells with their velocity, for matchCrackLength below
     TriangleMesh previousLines;
     if (m.hasState) {
@@ -451,12 +457,6 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     }
     const bool hadState = m.hasState;
     const double previousTime = m.advectedTime;
-    if (surface.empty()) {
-        stats.lostPoints = stats.trackedPoints;
-        dropAllCracks(time);
-        return frame;
-    }
-    stats.expectedEdgeLength = expectedEdgeLength(surfaceArea(surface), s.retile.vertices);
 
     // 1. Advect the crack points and project them onto the new surface.
     const double dt = m.hasState ? time - m.advectedTime : 0.0;
