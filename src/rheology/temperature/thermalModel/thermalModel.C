@@ -165,6 +165,100 @@ const Foam::volScalarField& Foam::thermalModel::T() const
 }
 
 
+Foam::tmp<Foam::volScalarField::Internal> Foam::thermalModel::cellField
+(
+    const word& name,
+    const dimensionSet& dims
+) const
+{
+    return tmp<volScalarField::Internal>::New
+    (
+        IOobject
+        (
+            name,
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dims, Zero)
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField::Internal> Foam::thermalModel::capacity
+(
+    const volScalarField& alpha
+) const
+{
+    // The old dense-phase fraction (see the header), kept above capacityMin
+    // so that an empty cell keeps T
+    const scalarField& alphaOld = alpha.oldTime().primitiveField();
+    tmp<volScalarField::Internal> tcapacity
+    (
+        cellField("thermalCapacity", dimless)
+    );
+    volScalarField::Internal& capacity = tcapacity.ref();
+    forAll(capacity, celli)
+    {
+        capacity[celli] =
+            min(max(alphaOld[celli], capacityMin), scalar(1));
+    }
+    return tcapacity;
+}
+
+
+Foam::tmp<Foam::volScalarField::Internal> Foam::thermalModel::coolingRate
+(
+    const volScalarField& alpha,
+    const volScalarField& T
+) const
+{
+    // r = a_s (h + h_r)/(rho c_p) [1/s], with the surface area density of
+    // the dense phase a_s = 2 alpha |grad alpha| and h_r linearised about
+    // the old temperature
+    const scalar rhoCp = density_*specificHeat_;
+    const scalar Tamb = ambientTemperature_;
+    tmp<volScalarField::Internal> trate
+    (
+        cellField("coolingRate", inv(dimTime))
+    );
+    volScalarField::Internal& rate = trate.ref();
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    const scalarField& T0 = T.oldTime().primitiveField();
+    forAll(rate, celli)
+    {
+        const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
+        const scalar areaDensity = 2*a*mag(gradAlpha[celli]);
+        const scalar Tc = max(T0[celli], scalar(0));
+        const scalar hr =
+            emissivity_*sigmaSB*(sqr(Tc) + sqr(Tamb))*(Tc + Tamb);
+        rate[celli] = areaDensity*(heatTransferCoefficient_ + hr)/rhoCp;
+    }
+    return trate;
+}
+
+
+void Foam::thermalModel::report
+(
+    const volScalarField& alpha,
+    const volScalarField& T
+) const
+{
+    // The energy of the dense phase, rho c_p sum(alpha T V) [J]
+    const scalarField& V = mesh_.V();
+    const scalarField a(min(max(alpha.primitiveField(), scalar(0)), scalar(1)));
+    const scalar dense = gSum(a*V);
+    Info<< "Temperature: min " << gMin(T.primitiveField())
+        << " max " << gMax(T.primitiveField())
+        << " mean (dense) " << setprecision(15)
+        << gSum(a*T.primitiveField()*V)/max(dense, VSMALL)
+        << setprecision(IOstream::defaultPrecision()) << endl;
+}
+
+
 void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
 {
     if (!active_)
@@ -175,31 +269,8 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
     volScalarField& T = *TPtr_;
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);
-    const scalarField& alphaOld = alpha.oldTime().primitiveField();
-    const scalar rhoCp = density_*specificHeat_;
-    const scalar Tamb = ambientTemperature_;
 
-    // Capacity of the time derivative: the old dense-phase fraction (see
-    // the header), kept above capacityMin so that an empty cell keeps T
-    volScalarField::Internal capacity
-    (
-        IOobject
-        (
-            "thermalCapacity",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(dimless, Zero)
-    );
-    forAll(capacity, celli)
-    {
-        capacity[celli] =
-            min(max(alphaOld[celli], capacityMin), scalar(1));
-    }
+    const tmp<volScalarField::Internal> tcapacity(capacity(alpha));
 
     // Conduction through the dense phase only: alpha_f kappa on the faces
     const surfaceScalarField kappaf
@@ -209,49 +280,20 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
        *faceFraction(alpha, "alphaMinT")
     );
 
-    // Surface cooling rate r = a_s (h + h_r)/(rho c_p) [1/s], with the
-    // surface area density of the dense phase a_s = 2 alpha |grad alpha|
-    // and h_r linearised about the old temperature
-    volScalarField::Internal coolingRate
-    (
-        IOobject
-        (
-            "coolingRate",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(inv(dimTime), Zero)
-    );
-    {
-        const volVectorField gradAlpha(fvc::grad(alpha));
-        const scalarField& T0 = T.oldTime().primitiveField();
-        forAll(coolingRate, celli)
-        {
-            const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
-            const scalar areaDensity = 2*a*mag(gradAlpha[celli]);
-            const scalar Tc = max(T0[celli], scalar(0));
-            const scalar hr =
-                emissivity_*sigmaSB*(sqr(Tc) + sqr(Tamb))*(Tc + Tamb);
-            coolingRate[celli] =
-                areaDensity*(heatTransferCoefficient_ + hr)/rhoCp;
-        }
-    }
+    const tmp<volScalarField::Internal> trate(coolingRate(alpha, T));
+    const volScalarField::Internal& rate = trate();
 
-    const dimensionedScalar TambD("Tamb", dimTemperature, Tamb);
+    const dimensionedScalar TambD("Tamb", dimTemperature, ambientTemperature_);
 
     fvScalarMatrix TEqn
     (
-        capacity*fvm::ddt(T)
+        tcapacity()*fvm::ddt(T)
       + fvm::div(alphaPhi, T, "div(phi,T)")
       - fvm::Sp(fvc::div(alphaPhi), T)
       - fvm::laplacian(kappaf, T)
      ==
-      - fvm::Sp(coolingRate, T)
-      + coolingRate*TambD
+      - fvm::Sp(rate, T)
+      + rate*TambD
     );
     TEqn.relax();
     TEqn.solve();
@@ -261,15 +303,7 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
     // that flows into them next
     T.correctBoundaryConditions();
 
-    // The energy of the dense phase, rho c_p sum(alpha T V) [J]
-    const scalarField& V = mesh_.V();
-    const scalarField a(min(max(alpha.primitiveField(), scalar(0)), scalar(1)));
-    const scalar dense = gSum(a*V);
-    Info<< "Temperature: min " << gMin(T.primitiveField())
-        << " max " << gMax(T.primitiveField())
-        << " mean (dense) " << setprecision(15)
-        << gSum(a*T.primitiveField()*V)/max(dense, VSMALL)
-        << setprecision(IOstream::defaultPrecision()) << endl;
+    report(alpha, T);
 }
 
 

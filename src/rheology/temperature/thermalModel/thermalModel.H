@@ -115,6 +115,30 @@ class thermalModel
         //  naming the dictionary
         void makeField(const dictionary& dict);
 
+        //- A cell field of this step, neither read, written nor registered
+        tmp<volScalarField::Internal> cellField
+        (
+            const word& name,
+            const dimensionSet& dims
+        ) const;
+
+        //- The capacity of the time derivative: the old dense-phase
+        //  fraction, kept within [capacityMin, 1]
+        tmp<volScalarField::Internal> capacity
+        (
+            const volScalarField& alpha
+        ) const;
+
+        //- The surface cooling rate a_s (h + h_r)/(rho c_p) [1/s]
+        tmp<volScalarField::Internal> coolingRate
+        (
+            const volScalarField& alpha,
+            const volScalarField& T
+        ) const;
+
+        //- Print the range of T and the mean of the dense phase
+        void report(const volScalarField& alpha, const volScalarField& T) const;
+
 
 public:
 
