@@ -98,6 +98,9 @@ Description
 
 SourceFiles
     elasticStrain.C
+    strainUpdate/elasticStrainUpdate.C (correct: the strain over a step)
+    densePhaseGradient/densePhaseGradient.C (densePhaseStrainRate)
+    timeStep/elasticStrainTimeStep.C (the elastic Courant number)
 
 \*---------------------------------------------------------------------------*/
 
@@ -185,6 +188,9 @@ class elasticStrain
 
         //- Apply the plastic flow rule over the time step
         void plasticFlow();
+
+        //- No strain in the cells without dense phase (alpha < alphaMin)
+        void clearEmptyCells();
 
 
 public:
