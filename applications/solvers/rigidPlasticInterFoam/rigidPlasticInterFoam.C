@@ -144,6 +144,8 @@ int main(int argc, char *argv[])
             #include "TEqn.H"
             // OpenFOAM's profiling (controlDict: profiling { active true; })
             addProfiling(rheologyCorrect, "rheology.correct()");
+            rheology.findRigidBodies();
+            #include "rigidProjection.H"
             rheology.correct();
         }
 

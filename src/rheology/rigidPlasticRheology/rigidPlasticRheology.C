@@ -402,7 +402,7 @@ void Foam::rigidPlasticRheology::solveTemperature
 }
 
 
-void Foam::rigidPlasticRheology::correct()
+void Foam::rigidPlasticRheology::findRigidBodies()
 {
     // Surface cracks: no cohesion in the cells they cut, no elastic strain
     // across them, no rigid body across them
@@ -441,18 +441,22 @@ void Foam::rigidPlasticRheology::correct()
     // momentum equation of this step applied (elasticStrain::divStress)
     if (rigidity_->active())
     {
-        volVectorField& U = mesh_.lookupObjectRef<volVectorField>("U");
-        surfaceScalarField& phi =
-            mesh_.lookupObjectRef<surfaceScalarField>("phi");
-
+        const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
         const tmp<volSymmTensorField> tau
         (
             rigidity_->stress() == rigidRegions::stressSource::elastic
           ? elasticity_->stress()
           : rigidity_->strainRateStress(U, rho)
         );
-        rigidity_->correct(U, phi, rho, p, tau());
+        rigidity_->correct(U, rho, p, tau());
     }
+}
+
+
+void Foam::rigidPlasticRheology::correct()
+{
+    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
+    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
 
     // elasticity: strain update (eq 3.4) from the velocity and flux after
     // the rigid projection, so that a rigid body stores no strain from the

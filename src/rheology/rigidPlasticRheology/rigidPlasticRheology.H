@@ -95,12 +95,14 @@ Description
     - divStress(U): the rheology's stresses in the momentum equation;
     - solveTemperature(alphaPhi): after the PIMPLE loop, the energy
       equation and the parameters from the new T (TEqn.H);
-    - correct(): then, in this order, the cracks (cohesion cut, elastic
-      strain released across them), the rigid regions (their test with
-      the elastic stress of the stored strain, the stress this step's
-      momentum equation applied; the projection of U and phi), and the
-      elastic strain update from the projected U and phi, so that a rigid
-      body stores no strain from the motion the projection discarded.
+    - findRigidBodies(): then the cracks (cohesion cut, elastic strain
+      released across them) and the rigid regions (their test with the
+      elastic stress of the stored strain, the stress this step's momentum
+      equation applied; the bodies and their rigid motion);
+    - the solver's rigidProjection.H: U and phi projected to that motion;
+    - correct(): the elastic strain update from the projected U and phi, so
+      that a rigid body stores no strain from the motion the projection
+      discarded.
 
 SourceFiles
     rigidPlasticRheology.C
@@ -267,7 +269,12 @@ public:
             //  T. Does nothing when the temperature is off.
             void solveTemperature(const surfaceScalarField& alphaPhi);
 
-            //- After the PIMPLE loop: elastic strain update, rigid regions
+            //- After the PIMPLE loop: the cracks, then the rigid test: the
+            //  rigid bodies and their motion, which the solver projects U
+            //  and phi to (rigidProjection.H) before correct()
+            void findRigidBodies();
+
+            //- After the projection: elastic strain update
             void correct();
 
             //- Largest factor by which the time step may change for the

@@ -65,12 +65,26 @@ Description
     }
     \endverbatim
 
+    The potential solve of the projection has its own solver entry,
+    'pRigid' in the 'solvers' of system/fvSolution; with rigidity active a
+    missing one is a FatalIOError naming fvSolution and pRigid.
+
     Fields written: rigid (0/1), rigidBody (body id, -1 elsewhere),
     rigidSpin (the rotation of the body of each rigid cell, zero elsewhere;
     rigidBody and rigidSpin are read at a restart).
 
+    The projection of U and phi to the bodies' motion is a step of the
+    solver (rigidProjection.H of rigidPlasticInterFoam, after the rigid
+    test, before the elastic update): this class supplies the bodies and
+    the pieces of that step (rigidFluxes, potentialTypes, fixPotential,
+    setRigidVelocity: projection/rigidRegionsProjection.C).
+
 SourceFiles
     rigidRegions.C
+    yieldTest/rigidRegionsYieldTest.C (the rigid cells and the bodies)
+    projection/rigidRegionsProjection.C
+    bodies/rigidRegionBody.C (the per-body sums and their reduction)
+    wallContact/rigidWallContact.C (contacts and the wall rule)
 
 \*---------------------------------------------------------------------------*/
 
@@ -78,8 +92,10 @@ SourceFiles
 #define rigidRegions_H
 
 #include "mohrCoulomb.H"
+#include "rigidRegionBody.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "fvMatricesFwd.H"
 #include "Enum.H"
 
 namespace Foam
@@ -95,26 +111,7 @@ public:
     static const Enum<stressSource> stressSourceNames;
 
     //- The motion and contacts of one body
-    struct body
-    {
-        scalar mass = 0;
-        vector centre = Zero;
-        vector momentum = Zero;
-        vector angularMomentum = Zero;
-        symmTensor inertia = Zero;
-        label nCells = 0;
-        // Contacts with walls
-        label stickFaces = 0;
-        vector slipArea = Zero;         // sum of S_f of slip/friction faces
-        List<vector> slipNormals;       // their distinct unit normals
-        scalar frictionForce = 0;       // sum of mu_w max(p, 0) |S_f|
-        scalar contactArea = 0;         // sum of |S_f|
-        scalar frictionArea = 0;        // sum of mu_w |S_f|
-        label slipFaces = 0;
-        // Result
-        vector velocity = Zero;
-        vector omega = Zero;
-    };
+    typedef rigidRegionBody body;
 
 
 private:
@@ -151,6 +148,14 @@ private:
         //- The bodies of the last correct()
         List<body> bodies_;
 
+        //- The body of each cell (-1 outside) of the last correct()
+        labelList cellBody_;
+
+        //- The region of every cell in the splitting that found the bodies
+        //  (the other cells form regions too), and their number
+        labelList cellRegion_;
+        label nRegions_;
+
         //- The stress of the rigid test of the last correct(), in the
         //  dense cells (the stress a rigid body holds, which cracks it)
         volSymmTensorField testStress_;
@@ -169,22 +174,26 @@ private:
             const volSymmTensorField& tau
         );
 
+        //- The faces the flood fill does not cross: between rigid and
+        //  other cells, and the crack faces
+        boolList blockedFaces() const;
+
         //- Connected components of the rigid cells: a body index per cell
-        //  (-1 outside), the same in serial and parallel up to numbering.
-        //  cellRegion: the region of every cell, rigid or not, in a
-        //  splitting where the faces between rigid and other cells separate
-        //  regions (so the other cells form regions too)
-        labelList findBodies
-        (
-            label& nBodies,
-            labelList& cellRegion,
-            label& nRegions
-        ) const;
+        //  (-1 outside), the same in serial and parallel up to numbering;
+        //  sets cellRegion_ and nRegions_
+        labelList findBodies(label& nBodies);
+
+        //- U without the wall friction the momentum equation gave the
+        //  bodies' wall cells (coulombFriction::addWallForce)
+        tmp<volVectorField> freeVelocity(const volVectorField& U) const;
+
+        //- The spin of every cell: its body's last rotation where it was
+        //  rigid at the last step, curl(U)/2 elsewhere
+        tmp<vectorField> cellSpin(const volVectorField& U) const;
 
         //- Mass, momenta, inertia and wall contacts of every body
         void sumBodies
         (
-            const labelList& cellBody,
             const volVectorField& U,
             const volScalarField& rho,
             const volScalarField& p
@@ -193,15 +202,14 @@ private:
         //- The rigid motion of each body, with the wall rule
         void solveBodies();
 
-        //- Replace U (and the flux inside the bodies) by the rigid motion
-        void project
-        (
-            const labelList& cellBody,
-            const labelList& cellRegion,
-            const label nRegions,
-            volVectorField& U,
-            surfaceScalarField& phi
-        ) const;
+        //- rigidBody and rigidSpin from this step's bodies
+        void storeBodyFields();
+
+        //- Print the bodies
+        void report() const;
+
+        //- FatalIOError if fvSolution has no solver entry 'pRigid'
+        void checkPotentialSolver() const;
 
 
 public:
@@ -228,6 +236,8 @@ public:
 
     const List<body>& bodies() const { return bodies_; }
 
+    label nBodies() const { return bodies_.size(); }
+
     //- The strain-rate estimate of the shear stress, rho dx^2/dt D
     tmp<volSymmTensorField> strainRateStress
     (
@@ -235,16 +245,36 @@ public:
         const volScalarField& rho
     ) const;
 
-    //- Find the rigid regions for the shear stress tau and project U and
-    //  phi to rigid-body motion in them
+    //- Find the rigid regions for the shear stress tau, their bodies and
+    //  the bodies' rigid motion (from U without the wall friction); the
+    //  solver then projects U and phi to it (rigidProjection.H)
     void correct
     (
-        volVectorField& U,
-        surfaceScalarField& phi,
+        const volVectorField& U,
         const volScalarField& rho,
         const volScalarField& p,
         const volSymmTensorField& tau
     );
+
+
+    // The projection step of the solver (rigidProjection.H)
+
+        //- Every face of a body's cell gets the flux of the body's motion
+        //  (walls and symmetry planes keep theirs); returns the faces left
+        //  open to the potential correction (1, 0 on the bodies' faces)
+        tmp<surfaceScalarField> rigidFluxes(surfaceScalarField& phi) const;
+
+        //- The patch types of the potential: fixed value where p_rgh is
+        //  fixed, zero gradient elsewhere
+        static wordList potentialTypes(const volScalarField& p_rgh);
+
+        //- Fix the potential at zero in the rigid cells and in one cell of
+        //  every pocket of other cells closed all round
+        void fixPotential(fvScalarMatrix& eqn) const;
+
+        //- U in the bodies' cells from their rigid motion
+        void setRigidVelocity(volVectorField& U) const;
+
 
     //- The keywords read from 'rigidity' (with those of mohrCoulomb; the
     //  check of unknown ones, dictionaryKeywords.H): a new keyword read in
