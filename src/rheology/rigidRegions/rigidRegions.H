@@ -29,21 +29,13 @@ Description
     momentum equation gave its wall cells (coulombFriction::addWallForce):
     the body gets its Coulomb friction as a whole, below.
 
-    Bodies and walls (faces of 'wall' patches next to a body's cells):
-    - a body touching a wall whose velocity condition holds the material
-      (noSlip, fixedValue, ...) sticks to it: v = 0, w = 0, as sand at rest
-      on a rough floor;
-    - a body touching only slip or coulombFriction walls or symmetry
-      planes does not turn (w = 0) and moves into none of them: v becomes
-      the velocity nearest to it with v.n_k <= 0 for every distinct contact
-      normal n_k (a unilateral constraint per normal, so that a body in a
-      corner enters neither wall), v' = v - sum lambda_k n_k, lambda_k >= 0;
-      Coulomb friction then reduces its velocity along the walls by the
-      friction of the normal impulse the walls give it, the pressure on
-      the contact faces over the step plus the momentum into the walls the
-      constraints remove:
-          |dv| = [dt sum(mu_w max(p, 0) |S_f|) + mu_m M sum(lambda_k)]/M
-      down to zero (mu_w = 0 for slip, mu_m the area-weighted mean mu_w).
+    Bodies and walls (faces of 'wall' patches next to a body's cells; the
+    rule and its equations: wallContact/rigidWallContact.H): a body
+    touching a wall whose velocity condition holds the material (noSlip,
+    fixedValue, ...) sticks to it, v = 0, w = 0; one touching only slip or
+    coulombFriction walls or symmetry planes does not turn, moves into none
+    of them (a unilateral constraint per distinct contact normal) and is
+    slowed by the Coulomb friction of the normal impulse the walls give it.
     So a heap at rest stays at rest and no body slides or turns through a
     wall. A body starts to move again where its cells yield.
 
@@ -82,6 +74,7 @@ Description
 SourceFiles
     rigidRegions.C
     yieldTest/rigidRegionsYieldTest.C (the rigid cells and the bodies)
+    motion/rigidRegionsMotion.C (the bodies' sums and rigid motion)
     projection/rigidRegionsProjection.C
     bodies/rigidRegionBody.C (the per-body sums and their reduction)
     wallContact/rigidWallContact.C (contacts and the wall rule)

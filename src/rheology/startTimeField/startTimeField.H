@@ -2,12 +2,10 @@
   Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
 -------------------------------------------------------------------------------
 Description
-    The two ways a model's own volume field starts:
-    - uniformField: a uniform value at the start time, neither read nor
-      written (the model sets its write option when it reads its
-      dictionary);
-    - readIfPresent: the field of the start time if it was written there
-      (a restart), else uniformField.
+    startTimeField: how a model's own volume field starts: a uniform value
+    at the start time, neither read nor written (the model sets its write
+    option when it reads its dictionary), or, with readIfPresent, the field
+    of the start time if it was written there (a restart).
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,49 +17,30 @@ Description
 namespace Foam
 {
 
-//- The IOobject of a model's field at the start time, not written
-inline IOobject startTimeIO
-(
-    const word& name,
-    const fvMesh& mesh,
-    const IOobject::readOption r
-)
-{
-    return IOobject(name, mesh.time().timeName(), mesh, r, IOobject::NO_WRITE);
-}
-
-
 template<class Type>
-tmp<GeometricField<Type, fvPatchField, volMesh>> uniformField
+tmp<GeometricField<Type, fvPatchField, volMesh>> startTimeField
 (
     const word& name,
     const fvMesh& mesh,
-    const dimensioned<Type>& value
+    const dimensioned<Type>& value,
+    const bool readIfPresent = false
 )
 {
     typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
-    return tmp<fieldType>::New
+    IOobject io
     (
-        startTimeIO(name, mesh, IOobject::NO_READ), mesh, value
+        name,
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
     );
-}
-
-
-template<class Type>
-tmp<GeometricField<Type, fvPatchField, volMesh>> readIfPresent
-(
-    const word& name,
-    const fvMesh& mesh,
-    const dimensioned<Type>& value
-)
-{
-    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
-    IOobject io(startTimeIO(name, mesh, IOobject::MUST_READ));
-    if (io.typeHeaderOk<fieldType>(true))
+    if (readIfPresent && io.typeHeaderOk<fieldType>(true))
     {
         return tmp<fieldType>::New(io, mesh);
     }
-    return uniformField(name, mesh, value);
+    io.readOpt() = IOobject::NO_READ;
+    return tmp<fieldType>::New(io, mesh, value);
 }
 
 } // End namespace Foam
