@@ -204,48 +204,6 @@ Foam::tmp<Foam::volSymmTensorField> Foam::elasticStrain::stress() const
 }
 
 
-Foam::tmp<Foam::fvVectorMatrix>
-Foam::elasticStrain::divStress(volVectorField& U) const
-{
-    tmp<fvVectorMatrix> tEqn(new fvVectorMatrix(U, dimForce));
-    fvVectorMatrix& eqn = tEqn.ref();
-
-    // The dense phase on both sides of a face: no elastic traction acts
-    // across a face to air, so the free surface is traction-free and the
-    // air feels no elastic force
-    const surfaceScalarField af(faceAlpha());
-    const surfaceScalarField kEm(faceModulus());
-
-    // Eq 3.6: the force density div(sigma_e) [N/m^3] of the stored strain,
-    // sigma_e = k_em E on the faces (k_em the smaller of the two cells')
-    eqn += fvc::surfaceIntegrate
-    (
-        mesh_.Sf() & (af*kEm*fvc::interpolate(E()))
-    );
-
-    if (bothSidesDiffusion_)
-    {
-        // Both-sides diffusion: the compact implicit Laplacian of U minus
-        // the wide explicit one, div(interpolate(grad U)), with the
-        // coefficient of the shear stress that one step's strain rate adds,
-        // k_em dt/2. The two agree on smooth fields (to O(dx^2)); the
-        // difference damps the odd-even modes of the collocated coupling.
-        const surfaceScalarField kappa
-        (
-            "kappaE",
-            af*0.5*kEm*mesh_.time().deltaT()
-        );
-        eqn += fvm::laplacian(kappa, U);
-        eqn -= fvc::surfaceIntegrate
-        (
-            kappa*(mesh_.Sf() & fvc::interpolate(fvc::grad(U)))
-        );
-    }
-
-    return tEqn;
-}
-
-
 void Foam::elasticStrain::updateStress()
 {
     if (active_)

@@ -100,7 +100,7 @@ SourceFiles
     elasticStrain.C
     strainUpdate/elasticStrainUpdate.C (correct: the strain over a step)
     densePhaseGradient/densePhaseGradient.C (densePhaseStrainRate)
-    timeStep/elasticStrainTimeStep.C (the elastic Courant number)
+    momentum/elasticStrainMomentum.C (divStress, the elastic Courant number)
 
 \*---------------------------------------------------------------------------*/
 

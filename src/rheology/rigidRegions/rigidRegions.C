@@ -4,8 +4,6 @@
 
 #include "rigidRegions.H"
 #include "startTimeField.H"
-#include "cellSize.H"
-#include "fvc.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -104,22 +102,6 @@ void Foam::rigidRegions::report() const
 }
 
 
-void Foam::rigidRegions::checkPotentialSolver() const
-{
-    const dictionary& solvers = mesh_.solutionDict().subDict("solvers");
-    if (!solvers.found("pRigid"))
-    {
-        FatalIOErrorInFunction(solvers)
-            << "With 'rigidity { active true; }' the potential of the"
-            << " rigid-body projection needs its solver entry 'pRigid' in"
-            << " 'solvers' of "
-            << static_cast<const fvSolution&>(mesh_).objectPath()
-            << " (e.g. the settings of p_rghFinal: pRigid { $p_rghFinal; })"
-            << exit(FatalIOError);
-    }
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::wordList Foam::rigidRegions::keywords()
@@ -143,35 +125,6 @@ void Foam::rigidRegions::read(const dictionary& dict)
     {
         checkPotentialSolver();
     }
-}
-
-
-Foam::tmp<Foam::volSymmTensorField> Foam::rigidRegions::strainRateStress
-(
-    const volVectorField& U,
-    const volScalarField& rho
-) const
-{
-    const scalarField dx(cellSize(mesh_));
-    const scalar deltaT = mesh_.time().deltaTValue();
-
-    tmp<volSymmTensorField> ttau
-    (
-        new volSymmTensorField
-        (
-            IOobject("strainRateStress", mesh_.time().timeName(), mesh_),
-            symm(fvc::grad(U))
-        )
-    );
-    volSymmTensorField& tau = ttau.ref();
-    tau.dimensions().reset(dimPressure);
-    forAll(tau, celli)
-    {
-        tau[celli] *= rho[celli]*sqr(dx[celli])/deltaT;
-    }
-    // The boundary values are not used
-    tau.boundaryFieldRef() = symmTensor::zero;
-    return ttau;
 }
 
 

@@ -15,6 +15,8 @@ Description
        (phi_p the flux the pressure solve left) has pRigid fixed at zero
        in the rigid cells, where p_rgh is fixed (potentialTypes) and in one
        cell of every pocket of other cells closed all round (fixPotential);
+       its solver is the entry 'pRigid' of fvSolution, which a case with
+       rigidity active must have (checkPotentialSolver);
     3. after phi -= flux(pRigid), U -= reconstruct(flux(pRigid)), the
        bodies' cells get their rigid velocity (setRigidVelocity).
 
@@ -30,6 +32,24 @@ Description
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::rigidRegions::checkPotentialSolver() const
+{
+    const dictionary& solvers = mesh_.solutionDict().subDict("solvers");
+    if (!solvers.found("pRigid"))
+    {
+        FatalIOErrorInFunction(solvers)
+            << "With 'rigidity { active true; }' the potential of the"
+            << " rigid-body projection needs its solver entry 'pRigid' in"
+            << " 'solvers' of "
+            << static_cast<const fvSolution&>(mesh_).objectPath()
+            << " (e.g. the settings of p_rghFinal: pRigid { $p_rghFinal; })"
+            << exit(FatalIOError);
+    }
+}
+
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
