@@ -8,7 +8,7 @@
 #include "clockTime.H"
 #include "cpuTime.H"
 #include "interpolationCellPoint.H"
-#include "IOField.H"
+#include "crackPlanes.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
 #include "floatingPointTrapsOff.H"
@@ -494,32 +494,14 @@ void Foam::functionObjects::surfaceCracks::publishCracks()
         normal[e] = n/max(mag(n), VSMALL);
     }
 
-    const word names[3] =
-        {"crackSegmentStart", "crackSegmentEnd", "crackSegmentInward"};
-    const vectorField* values[3] = {&start, &end, &normal};
-    for (label k = 0; k < 3; ++k)
+    scalar frameTime = -1;
+    if (Pstream::master() && tracker_->hasState())
     {
-        if (mesh_.foundObject<vectorIOField>(names[k]))
-        {
-            mesh_.lookupObjectRef<vectorIOField>(names[k]) = *values[k];
-        }
-        else
-        {
-            vectorIOField* field = new vectorIOField
-            (
-                IOobject
-                (
-                    names[k],
-                    time_.timeName(),
-                    mesh_,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE
-                ),
-                *values[k]
-            );
-            field->store();
-        }
+        frameTime = tracker_->stateTime();
     }
+    Pstream::scatter(frameTime);
+
+    crackPlanes::publisher(mesh_).set(start, end, normal, frameTime);
 }
 
 
@@ -706,6 +688,114 @@ void Foam::functionObjects::surfaceCracks::trackFrame
 }
 
 
+void Foam::functionObjects::surfaceCracks::writeFrameFiles
+(
+    const pendingFrame& frame
+) const
+{
+    const fileName timeDir(outputDir_/frame.timeName);
+    writeFreeSurface(frame.result.surface, timeDir/"surface.vtp");
+    writeFreeSurface(frame.result.cracks, timeDir/"cracks.vtp");
+    try
+    {
+        tracker_->saveState(timeDir/"cracks.state");
+    }
+    catch (const std::exception& error)
+    {
+        FatalErrorInFunction << error.what() << exit(FatalError);
+    }
+    writeFreeSurfaceSeries(outputDir_, "surface.vtp");
+    writeFreeSurfaceSeries(outputDir_, "cracks.vtp");
+}
+
+
+void Foam::functionObjects::surfaceCracks::printStatistics
+(
+    const pendingFrame& frame
+)
+{
+    const crevasse::tracking::FrameStatistics& stats = frame.result.statistics;
+    const scalar kept =
+        stats.previousLength > 0 ? stats.keptLength/stats.previousLength : 1;
+    Info<< "    tracked " << stats.trackedPoints << " crack points ("
+        << stats.lostPoints << " lost with the surface), kept "
+        << 100*kept << " % of the crack length " << stats.previousLength
+        << " (edges restored by flips " << stats.restoredEdges
+        << ", along paths " << stats.reroutedEdges
+        << ", missing " << stats.missingEdges << ")" << nl
+        << "    against the previous frame's cracks moved with the flow: recall "
+        << fraction(stats.recall).c_str() << ", precision "
+        << fraction(stats.precision).c_str() << nl
+        << "    grown: " << stats.splits << " splits, " << stats.cracks
+        << " cracks, length " << stats.crackLength << nl
+        << "    surface: " << label(frame.surface.triangles.size())
+        << " triangles extracted, " << stats.vertices << " vertices re-tiled, "
+        << stats.triangles << " triangles cut, edge length "
+        << stats.expectedEdgeLength << nl;
+}
+
+
+void Foam::functionObjects::surfaceCracks::printTiming
+(
+    const pendingFrame& frame,
+    const Pair<scalar>& writeSeconds,
+    const Pair<scalar>& waitSeconds
+) const
+{
+    // The tracker's phases (clock time): advect, retile, reopen, grow,
+    // output; carrying the old cracks over is advect + reopen + output
+    scalar retileSeconds = 0, crackSeconds = 0, trackSeconds = 0;
+    for (const auto& phase : frame.result.statistics.seconds)
+    {
+        if (phase.first == "retile")
+        {
+            retileSeconds += phase.second;
+        }
+        else if (phase.first == "grow")
+        {
+            crackSeconds += phase.second;
+        }
+        else
+        {
+            trackSeconds += phase.second;
+        }
+    }
+    auto both = [](const Pair<scalar>& s)
+    {
+        return ms(s.first()) + '/' + ms(s.second());
+    };
+    Pair<scalar> total(0, 0);
+    for
+    (
+        const Pair<scalar>& part
+      : {
+            frame.extractSeconds, frame.gatherSeconds,
+            frame.trackerSeconds, writeSeconds
+        }
+    )
+    {
+        total.first() += part.first();
+        total.second() += part.second();
+    }
+    Info<< type() << " timing at " << frame.timeName
+        << " [s, cpu/clock]: extract " << both(frame.extractSeconds).c_str()
+        << ", gather " << both(frame.gatherSeconds).c_str()
+        << ", retile " << ms(retileSeconds).c_str()
+        << ", crack " << ms(crackSeconds).c_str()
+        << ", track " << ms(trackSeconds).c_str()
+        << " (tracker " << both(frame.trackerSeconds).c_str()
+        << "), write " << both(writeSeconds).c_str()
+        << ", frame " << both(total).c_str();
+    if (asynchronous_)
+    {
+        // The tracker ran beside the solver; the solver waited this long
+        // (clock only: the process's CPU time meanwhile is the worker's)
+        Info<< ", waited " << ms(waitSeconds.second()).c_str() << " (asynchronous)";
+    }
+    Info<< nl;
+}
+
+
 void Foam::functionObjects::surfaceCracks::finishFrame()
 {
     if (!pending_)
@@ -737,100 +827,14 @@ void Foam::functionObjects::surfaceCracks::finishFrame()
                 << exit(FatalError);
         }
     }
-    const crevasse::tracking::FrameStatistics& stats = frame.result.statistics;
 
-    const fileName timeDir(outputDir_/frame.timeName);
-    writeFreeSurface(frame.result.surface, timeDir/"surface.vtp");
-    writeFreeSurface(frame.result.cracks, timeDir/"cracks.vtp");
-    try
-    {
-        tracker_->saveState(timeDir/"cracks.state");
-    }
-    catch (const std::exception& error)
-    {
-        FatalErrorInFunction << error.what() << exit(FatalError);
-    }
-    writeFreeSurfaceSeries(outputDir_, "surface.vtp");
-    writeFreeSurfaceSeries(outputDir_, "cracks.vtp");
-
-    const scalar kept =
-        stats.previousLength > 0 ? stats.keptLength/stats.previousLength : 1;
-    Info<< "    tracked " << stats.trackedPoints << " crack points ("
-        << stats.lostPoints << " lost with the surface), kept "
-        << 100*kept << " % of the crack length " << stats.previousLength
-        << " (edges restored by flips " << stats.restoredEdges
-        << ", along paths " << stats.reroutedEdges
-        << ", missing " << stats.missingEdges << ")" << nl
-        << "    against the previous frame's cracks moved with the flow: recall "
-        << fraction(stats.recall).c_str() << ", precision "
-        << fraction(stats.precision).c_str() << nl
-        << "    grown: " << stats.splits << " splits, " << stats.cracks
-        << " cracks, length " << stats.crackLength << nl
-        << "    surface: " << label(frame.surface.triangles.size())
-        << " triangles extracted, " << stats.vertices << " vertices re-tiled, "
-        << stats.triangles << " triangles cut, edge length "
-        << stats.expectedEdgeLength << nl;
-
-    // The tracker's phases (clock time): advect, retile, reopen, grow,
-    // output; carrying the old cracks over is advect + reopen + output
-    scalar retileSeconds = 0, crackSeconds = 0, trackSeconds = 0;
-    for (const auto& phase : stats.seconds)
-    {
-        if (phase.first == "retile")
-        {
-            retileSeconds += phase.second;
-        }
-        else if (phase.first == "grow")
-        {
-            crackSeconds += phase.second;
-        }
-        else
-        {
-            trackSeconds += phase.second;
-        }
-    }
+    writeFrameFiles(frame);
+    printStatistics(frame);
     const Pair<scalar> writeSeconds
     (
         cpu.cpuTimeIncrement(), clock.timeIncrement()
     );
-    auto both = [](const Pair<scalar>& s)
-    {
-        return ms(s.first()) + '/' + ms(s.second());
-    };
-    auto sum = [](std::initializer_list<Pair<scalar>> parts)
-    {
-        Pair<scalar> total(0, 0);
-        for (const Pair<scalar>& p : parts)
-        {
-            total.first() += p.first();
-            total.second() += p.second();
-        }
-        return total;
-    };
-    Info<< type() << " timing at " << frame.timeName
-        << " [s, cpu/clock]: extract " << both(frame.extractSeconds).c_str()
-        << ", gather " << both(frame.gatherSeconds).c_str()
-        << ", retile " << ms(retileSeconds).c_str()
-        << ", crack " << ms(crackSeconds).c_str()
-        << ", track " << ms(trackSeconds).c_str()
-        << " (tracker " << both(frame.trackerSeconds).c_str()
-        << "), write " << both(writeSeconds).c_str()
-        << ", frame "
-        << both
-           (
-               sum
-               ({
-                   frame.extractSeconds, frame.gatherSeconds,
-                   frame.trackerSeconds, writeSeconds
-               })
-           ).c_str();
-    if (asynchronous_)
-    {
-        // The tracker ran beside the solver; the solver waited this long
-        // (clock only: the process's CPU time meanwhile is the worker's)
-        Info<< ", waited " << ms(waitSeconds.second()).c_str() << " (asynchronous)";
-    }
-    Info<< nl;
+    printTiming(frame, writeSeconds, waitSeconds);
 }
 
 

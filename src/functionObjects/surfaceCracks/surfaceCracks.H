@@ -239,11 +239,27 @@ class surfaceCracks
         //  the tracker starts with this
         void finishFrame();
 
+        //- The frame's files: surface.vtp, cracks.vtp, cracks.state and
+        //  the .series files
+        void writeFrameFiles(const pendingFrame& frame) const;
+
+        //- The frame's statistics lines in the log
+        static void printStatistics(const pendingFrame& frame);
+
+        //- The frame's timing line in the log: the phases, the writing and
+        //  (asynchronous) the solver's wait
+        void printTiming
+        (
+            const pendingFrame& frame,
+            const Pair<scalar>& writeSeconds,
+            const Pair<scalar>& waitSeconds
+        ) const;
+
         //- Put the crack edges into the mesh registry for the rheology
-        //  (crackFeedback): vectorIOFields crackSegmentStart,
-        //  crackSegmentEnd and crackSegmentInward (the unit normal into the
-        //  dense phase: minus the frame's surface normal at the ends), on
-        //  every processor
+        //  (crackFeedback): the crackPlanes object (crackPlanes.H: the
+        //  edges, the unit normal into the dense phase, minus the frame's
+        //  surface normal at the ends, and the frame's time), on every
+        //  processor
         void publishCracks();
 
         surfaceCracks(const surfaceCracks&) = delete;

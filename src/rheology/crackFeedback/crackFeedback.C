@@ -3,8 +3,9 @@
 \*---------------------------------------------------------------------------*/
 
 #include "crackFeedback.H"
+#include "rheologyModel.H"
 #include "rheologyParameters.H"
-#include "IOField.H"
+#include "crackPlanes.H"
 #include "syncTools.H"
 #include "treeBoundBox.H"
 #include "Time.H"
@@ -72,6 +73,124 @@ struct crackPlane
     }
 };
 
+
+
+// The crack planes of the published edges: each edge a b swept by the
+// depth d along the inward normal n, also up out of the material by d
+// (where a crack has opened, its points lie on the surface down in the
+// gap, and the lips of the gap above them are cut too)
+List<crackPlane> sweptPlanes(const crackPlanes& published, const scalar d)
+{
+    const vectorField& start = published.start();
+    const vectorField& end = published.end();
+    const vectorField& inward = published.inward();
+    List<crackPlane> planes(start.size());
+    forAll(start, i)
+    {
+        crackPlane& cp = planes[i];
+        cp.a = start[i] - d*inward[i];
+        cp.b = end[i] - d*inward[i];
+        cp.c = end[i] + d*inward[i];
+        cp.e = start[i] + d*inward[i];
+        const vector m((cp.b - cp.a) ^ inward[i]);
+        cp.normal = m/max(mag(m), VSMALL);
+        cp.bounds = treeBoundBox(cp.a, cp.a);
+        cp.bounds.add(cp.b);
+        cp.bounds.add(cp.c);
+        cp.bounds.add(cp.e);
+    }
+    return planes;
+}
+
+
+// The planes bucketed on a grid of about their own size: which plane (the
+// first found) a segment crosses
+class planeGrid
+{
+    typedef std::tuple<label, label, label> key;
+
+    const List<crackPlane>& planes_;
+    scalar cell_;
+    std::map<key, DynamicList<label>> grid_;
+
+    key keyOf(const point& p) const
+    {
+        return key
+        (
+            label(std::floor(p.x()/cell_)),
+            label(std::floor(p.y()/cell_)),
+            label(std::floor(p.z()/cell_))
+        );
+    }
+
+    //- Call f(x, y, z) for every grid cell of the box; stop when it is true
+    template<class F>
+    bool forCells(const treeBoundBox& bb, const F& f) const
+    {
+        const key lo(keyOf(bb.min()));
+        const key hi(keyOf(bb.max()));
+        for (label x = std::get<0>(lo); x <= std::get<0>(hi); ++x)
+            for (label y = std::get<1>(lo); y <= std::get<1>(hi); ++y)
+                for (label z = std::get<2>(lo); z <= std::get<2>(hi); ++z)
+                    if (f(key(x, y, z))) return true;
+        return false;
+    }
+
+public:
+
+    explicit planeGrid(const List<crackPlane>& planes)
+    :
+        planes_(planes),
+        cell_(SMALL)
+    {
+        scalar size = 0;
+        for (const crackPlane& cp : planes)
+        {
+            size = max(size, cp.bounds.mag());
+        }
+        cell_ = max(size, SMALL);
+        forAll(planes, i)
+        {
+            forCells
+            (
+                planes[i].bounds,
+                [&](const key& k) { grid_[k].append(i); return false; }
+            );
+        }
+    }
+
+    //- The plane the segment p q crosses, -1 if none
+    label crossing(const point& p, const point& q) const
+    {
+        treeBoundBox bb(p, p);
+        bb.add(q);
+        label found = -1;
+        forCells
+        (
+            bb,
+            [&](const key& k)
+            {
+                const auto it = grid_.find(k);
+                if (it == grid_.end()) return false;
+                for (const label i : it->second)
+                {
+                    if
+                    (
+                        planes_[i].bounds.overlaps(bb)
+                     && planes_[i].crossedBy(p, q)
+                    )
+                    {
+                        found = i;
+                        return true;
+                    }
+                }
+                return false;
+            }
+        );
+        return found;
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -84,6 +203,7 @@ Foam::crackFeedback::crackFeedback
 )
 :
     mesh_(mesh),
+    dict_(),
     active_(false),
     depth_(0),
     crackFaces_(mesh.nFaces(), false),
@@ -189,9 +309,10 @@ void Foam::crackFeedback::read(const dictionary* dict)
 {
     using rheologyParameters::sign;
 
-    active_ = dict && dict->get<bool>("active");
+    active_ = dict && rheologyModel::readActive(*dict);
     if (dict)
     {
+        dict_ = *dict;
         depth_ =
             rheologyParameters::read(*dict, "depth", sign::positive, active_, 0);
     }
@@ -206,71 +327,22 @@ void Foam::crackFeedback::read(const dictionary* dict)
 }
 
 
-void Foam::crackFeedback::update()
+namespace
 {
-    crackFaces_ = false;
-    crackCut_ = dimensionedScalar(dimless, Zero);
-    crackNormal_ = dimensionedVector(dimless, Zero);
-    nPlanes_ = 0;
 
-    const word names[3] =
-        {"crackSegmentStart", "crackSegmentEnd", "crackSegmentInward"};
-    if (!mesh_.foundObject<vectorIOField>(names[0]))
-    {
-        return;
-    }
-    const vectorIOField& start = mesh_.lookupObject<vectorIOField>(names[0]);
-    const vectorIOField& end = mesh_.lookupObject<vectorIOField>(names[1]);
-    const vectorIOField& inward = mesh_.lookupObject<vectorIOField>(names[2]);
-
-    // The planes, bucketed on a grid of about their own size
-    List<crackPlane> planes(start.size());
-    scalar size = 0;
-    forAll(start, i)
-    {
-        crackPlane& cp = planes[i];
-        // Also up out of the material by the depth: where a crack has
-        // opened, its points lie on the surface down in the gap, and the
-        // lips of the gap above them are cut too
-        cp.a = start[i] - depth_*inward[i];
-        cp.b = end[i] - depth_*inward[i];
-        cp.c = end[i] + depth_*inward[i];
-        cp.e = start[i] + depth_*inward[i];
-        const vector m((cp.b - cp.a) ^ inward[i]);
-        cp.normal = m/max(mag(m), VSMALL);
-        cp.bounds = treeBoundBox(cp.a, cp.a);
-        cp.bounds.add(cp.b);
-        cp.bounds.add(cp.c);
-        cp.bounds.add(cp.e);
-        size = max(size, cp.bounds.mag());
-    }
-    nPlanes_ = planes.size();
-    if (planes.empty())
-    {
-        return;
-    }
-    const scalar cell = max(size, SMALL);
-    typedef std::tuple<label, label, label> key;
-    auto keyOf = [cell](const point& p)
-    {
-        return key
-        (
-            label(std::floor(p.x()/cell)),
-            label(std::floor(p.y()/cell)),
-            label(std::floor(p.z()/cell))
-        );
-    };
-    std::map<key, DynamicList<label>> grid;
-    forAll(planes, i)
-    {
-        const key lo(keyOf(planes[i].bounds.min()));
-        const key hi(keyOf(planes[i].bounds.max()));
-        for (label x = std::get<0>(lo); x <= std::get<0>(hi); ++x)
-            for (label y = std::get<1>(lo); y <= std::get<1>(hi); ++y)
-                for (label z = std::get<2>(lo); z <= std::get<2>(hi); ++z)
-                    grid[key(x, y, z)].append(i);
-    }
-
+// The faces whose cell-centre segment crosses a plane (coupled faces: the
+// centre on the other processor), and the cells on both sides of them
+// (cut 1, normal the plane's)
+void markCuts
+(
+    const fvMesh& mesh_,
+    const planeGrid& grid,
+    const List<crackPlane>& planes,
+    boolList& crackFaces_,
+    volScalarField& crackCut_,
+    volVectorField& crackNormal_
+)
+{
     // The cell centres on both sides of every face
     const volVectorField& C = mesh_.C();
     const labelUList& own = mesh_.faceOwner();
@@ -285,29 +357,6 @@ void Foam::crackFeedback::update()
 
     scalarField& cut = crackCut_.primitiveFieldRef();
     vectorField& normal = crackNormal_.primitiveFieldRef();
-    auto test = [&](const label facei, const point& p, const point& q)
-    {
-        treeBoundBox bb(p, p);
-        bb.add(q);
-        const key lo(keyOf(bb.min()));
-        const key hi(keyOf(bb.max()));
-        for (label x = std::get<0>(lo); x <= std::get<0>(hi); ++x)
-            for (label y = std::get<1>(lo); y <= std::get<1>(hi); ++y)
-                for (label z = std::get<2>(lo); z <= std::get<2>(hi); ++z)
-                {
-                    const auto it = grid.find(key(x, y, z));
-                    if (it == grid.end()) continue;
-                    for (const label i : it->second)
-                    {
-                        if (planes[i].bounds.overlaps(bb) && planes[i].crossedBy(p, q))
-                        {
-                            return i;
-                        }
-                    }
-                }
-        return label(-1);
-    };
-
     auto mark = [&](const label celli, const vector& n)
     {
         cut[celli] = 1;
@@ -316,7 +365,7 @@ void Foam::crackFeedback::update()
 
     for (label facei = 0; facei < nInternal; ++facei)
     {
-        const label i = test(facei, C[own[facei]], C[nei[facei]]);
+        const label i = grid.crossing(C[own[facei]], C[nei[facei]]);
         if (i >= 0)
         {
             crackFaces_[facei] = true;
@@ -324,16 +373,16 @@ void Foam::crackFeedback::update()
             mark(nei[facei], planes[i].normal);
         }
     }
-    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    forAll(patches, patchi)
+    for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        const polyPatch& pp = patches[patchi];
         if (!pp.coupled()) continue;
         forAll(pp, j)
         {
             const label facei = pp.start() + j;
-            const label i =
-                test(facei, C[own[facei]], neighbourCentre[facei - nInternal]);
+            const label i = grid.crossing
+            (
+                C[own[facei]], neighbourCentre[facei - nInternal]
+            );
             if (i >= 0)
             {
                 crackFaces_[facei] = true;
@@ -341,6 +390,44 @@ void Foam::crackFeedback::update()
             }
         }
     }
+}
+
+} // End anonymous namespace
+
+
+void Foam::crackFeedback::update()
+{
+    crackFaces_ = false;
+    crackCut_ = dimensionedScalar(dimless, Zero);
+    crackNormal_ = dimensionedVector(dimless, Zero);
+    nPlanes_ = 0;
+
+    // The surfaceCracks function object registers the crack planes when it
+    // is built, before the first step: none means no publisher
+    const crackPlanes* published = crackPlanes::find(mesh_);
+    if (!published)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry 'active' in " << dict_.name() << " switches the crack"
+            << " feedback on, but no surfaceCracks function object publishes"
+            << " the cracks (no '" << crackPlanes::typeName << "' in the"
+            << " registry: was its library loaded, libs"
+            << " (\"libcrevasseSurfaceCracks.so\")?)" << nl
+            << "    the cracks come from the surfaceCracks function object"
+            << " (docs/surfaceCracks.md)"
+            << exit(FatalIOError);
+    }
+
+    const List<crackPlane> planes(sweptPlanes(*published, depth_));
+    nPlanes_ = planes.size();
+    if (planes.empty())
+    {
+        return;
+    }
+    markCuts
+    (
+        mesh_, planeGrid(planes), planes, crackFaces_, crackCut_, crackNormal_
+    );
     crackCut_.correctBoundaryConditions();
     crackNormal_.correctBoundaryConditions();
 }

@@ -8,9 +8,8 @@ Description
     Surface cracks acting back on the flow (thesis chapter 4, the missing
     piece it names). The surfaceCracks function object, running inside the
     solver, publishes the crack edges on the free surface every time step
-    (vectorIOFields crackSegmentStart, crackSegmentEnd and crackSegmentInward
-    in the mesh registry: the ends of each crack edge and the unit normal
-    into the dense phase there). Each edge a b, swept into the material by
+    (the crackPlanes object in the mesh registry, crackPlanes.H: the ends of
+    each crack edge and the unit normal into the dense phase there). Each edge a b, swept into the material by
     the crack depth d along the inward normal n, is a crack plane: the
     quadrilateral a - d n, b - d n, b + d n, a + d n. It reaches as far
     out of the material as into it: where a crack has opened, its points lie
@@ -60,6 +59,9 @@ class crackFeedback
 
         const fvMesh& mesh_;
 
+        //- The 'cracks' dictionary (for the errors)
+        dictionary dict_;
+
         bool active_;
 
         //- d [m]
@@ -102,8 +104,9 @@ public:
 
     scalar depth() const { return depth_; }
 
-    //- Find the crack faces and cut cells of the published crack edges
-    //  (none when the surfaceCracks function object publishes none)
+    //- Find the crack faces and cut cells of the published crack edges;
+    //  FatalIOError (naming 'cracks' of rheologyProperties) when no
+    //  surfaceCracks function object registered the crackPlanes
     void update();
 
     //- Cohesion times (1 - crackCut)
