@@ -38,6 +38,7 @@ Description
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "IOmanip.H"
 #include "fvcSmooth.H"
 #include "rigidPlasticRheology.H"
 #include "coulombFrictionFvPatchVectorField.H"
@@ -145,6 +146,7 @@ int main(int argc, char *argv[])
             // OpenFOAM's profiling (controlDict: profiling { active true; })
             addProfiling(rheologyCorrect, "rheology.correct()");
             rheology.correct();
+            #include "densePhaseBudget.H"
         }
 
         runTime.write();

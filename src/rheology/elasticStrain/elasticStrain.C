@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "elasticStrain.H"
+#include "rheologyModel.H"
 #include "symmetricEigen.H"
 #include "faceMinimum.H"
 #include "rheologyParameters.H"
@@ -455,7 +456,7 @@ void Foam::elasticStrain::read
 )
 {
     using rheologyParameters::sign;
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
     modulus_.read(dict, active_, withTemperature);
     yieldStrain_.read(dict, active_, withTemperature);
     flowRate_ =

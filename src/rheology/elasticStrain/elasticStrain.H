@@ -239,6 +239,16 @@ public:
         //- The elastic strain (only when active)
         const volSymmTensorField& E() const;
 
+        //- The elastic strain, for a modifier (the crack release; only
+        //  when active)
+        volSymmTensorField& E()
+        {
+            return const_cast<volSymmTensorField&>
+            (
+                static_cast<const elasticStrain&>(*this).E()
+            );
+        }
+
         //- The elastic stress of the dense phase, alpha k_em E [Pa]
         tmp<volSymmTensorField> stress() const;
 

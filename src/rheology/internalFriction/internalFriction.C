@@ -1,4 +1,5 @@
 #include "internalFriction.H"
+#include "rheologyModel.H"
 #include "cellSize.H"
 #include "fvm.H"
 #include "fvc.H"
@@ -30,7 +31,7 @@ Foam::wordList Foam::internalFriction::keywords()
 
 void Foam::internalFriction::read(const dictionary& dict)
 {
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
     implicit_ = dict.getOrDefault<Switch>("implicit", true);
 }
 

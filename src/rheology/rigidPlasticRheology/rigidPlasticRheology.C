@@ -9,7 +9,6 @@
 #include "OSspecific.H"
 #include "fvm.H"
 #include "fvc.H"
-#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -72,20 +71,36 @@ Foam::IOobject rheologyPropertiesIO(const Foam::fvMesh& mesh)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-const Foam::dictionary&
+Foam::dictionary
 Foam::rigidPlasticRheology::modelDict(const word& name) const
 {
-    const dictionary* dictPtr = findDict(name);
-    if (!dictPtr)
+    if (const dictionary* dictPtr = findDict(name))
     {
-        FatalIOErrorInFunction(*this)
-            << "Sub-dictionary '" << name << "' not found in "
-            << objectPath() << nl
-            << "    each of elasticity, rigidity and friction needs at least"
-            << " 'active true|false;'"
-            << exit(FatalIOError);
+        return *dictPtr;
     }
-    return *dictPtr;
+    dictionary off;
+    off.name() = this->name() + '.' + name;
+    off.add("active", false);
+    return off;
+}
+
+
+void Foam::rigidPlasticRheology::makeFields()
+{
+    // The only place that finds the solver's fields by name
+    fields_.reset
+    (
+        new rheologyFields
+        {
+            mesh_,
+            phaseName_,
+            mesh_.lookupObject<volScalarField>(alphaName()),
+            mesh_.lookupObject<volScalarField>("rho"),
+            mesh_.lookupObject<volScalarField>("p"),
+            mesh_.lookupObjectRef<volVectorField>("U"),
+            mesh_.lookupObjectRef<surfaceScalarField>("phi")
+        }
+    );
 }
 
 
@@ -121,23 +136,31 @@ void Foam::rigidPlasticRheology::checkKeywords() const
     check
     (
         *this,
-        {"phase", "elasticity", "rigidity", "friction", "temperature", "cracks"}
+        join
+        ({
+            {
+                "phase", "elasticity", "rigidity", "friction", "temperature",
+                "cracks"
+            },
+            rheologyModel::types()
+        })
     );
-    check(modelDict("elasticity"), elasticStrain::keywords());
-    check
+    auto checkIfPresent = [this](const word& name, const wordList& keys)
+    {
+        if (const dictionary* dictPtr = findDict(name))
+        {
+            check(*dictPtr, keys);
+        }
+    };
+    checkIfPresent("elasticity", elasticStrain::keywords());
+    checkIfPresent
     (
-        modelDict("rigidity"),
-        join({mohrCoulomb::keywords(), rigidRegions::keywords()})
+        "rigidity", join({mohrCoulomb::keywords(), rigidRegions::keywords()})
     );
-    check(modelDict("friction"), internalFriction::keywords());
-    if (const dictionary* dictPtr = findDict("temperature"))
-    {
-        check(*dictPtr, thermalModel::keywords());
-    }
-    if (const dictionary* dictPtr = findDict("cracks"))
-    {
-        check(*dictPtr, crackFeedback::keywords());
-    }
+    checkIfPresent("friction", internalFriction::keywords());
+    checkIfPresent("temperature", thermalModel::keywords());
+    checkIfPresent("cracks", crackFeedback::keywords());
+    // The selectable models check their own (rheologyModel::read)
 }
 
 
@@ -151,9 +174,17 @@ void Foam::rigidPlasticRheology::updateParameters()
 }
 
 
-void Foam::rigidPlasticRheology::readControls()
+void Foam::rigidPlasticRheology::readPhase()
 {
-    phaseName_ = get<word>("phase");
+    const word phase(get<word>("phase"));
+    if (fields_ && phase != phaseName_)
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry 'phase' in " << objectPath() << " changed from '"
+            << phaseName_ << "' to '" << phase << "' during the run"
+            << exit(FatalIOError);
+    }
+    phaseName_ = phase;
     if (!phaseNames_.found(phaseName_))
     {
         FatalIOErrorInFunction(*this)
@@ -178,9 +209,11 @@ void Foam::rigidPlasticRheology::readControls()
                 << exit(FatalIOError);
         }
     }
+}
 
-    checkKeywords();
 
+void Foam::rigidPlasticRheology::readBuiltInModels()
+{
     // The temperature first: the other parameters may be functions of it
     const dictionary* temperatureDict = findDict("temperature");
     if (thermal_)
@@ -199,48 +232,42 @@ void Foam::rigidPlasticRheology::readControls()
     }
     const bool withTemperature = thermal_->active();
 
+    const dictionary elasticityDict(modelDict("elasticity"));
+    const dictionary rigidityDict(modelDict("rigidity"));
+    const dictionary frictionDict(modelDict("friction"));
+    const bool needCriterion =
+        rheologyModel::readActive(rigidityDict)
+     || rheologyModel::readActive(frictionDict);
+
     if (elasticity_)
     {
-        elasticity_->read(modelDict("elasticity"), withTemperature);
-    }
-    else
-    {
-        elasticity_.reset
-        (
-            new elasticStrain
-            (
-                mesh_, alphaName(), modelDict("elasticity"), withTemperature
-            )
-        );
-    }
-
-    const dictionary& rigidityDict = modelDict("rigidity");
-    const dictionary& frictionDict = modelDict("friction");
-    const bool needCriterion =
-        rigidityDict.get<Switch>("active") || frictionDict.get<Switch>("active");
-
-    if (criterion_)
-    {
+        elasticity_->read(elasticityDict, withTemperature);
         criterion_->read(rigidityDict, needCriterion, withTemperature);
         rigidity_->read(rigidityDict);
         friction_->read(frictionDict);
+        return;
     }
-    else
-    {
-        criterion_.reset
-        (
-            new mohrCoulomb(mesh_, rigidityDict, needCriterion, withTemperature)
-        );
-        rigidity_.reset
-        (
-            new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
-        );
-        friction_.reset
-        (
-            new internalFriction(mesh_, *criterion_, alphaName(), frictionDict)
-        );
-    }
+    elasticity_.reset
+    (
+        new elasticStrain(mesh_, alphaName(), elasticityDict, withTemperature)
+    );
+    criterion_.reset
+    (
+        new mohrCoulomb(mesh_, rigidityDict, needCriterion, withTemperature)
+    );
+    rigidity_.reset
+    (
+        new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
+    );
+    friction_.reset
+    (
+        new internalFriction(mesh_, *criterion_, alphaName(), frictionDict)
+    );
+}
 
+
+void Foam::rigidPlasticRheology::readCracks()
+{
     if
     (
         rigidity_->active()
@@ -248,6 +275,7 @@ void Foam::rigidPlasticRheology::readControls()
      && !elasticity_->active()
     )
     {
+        const dictionary rigidityDict(modelDict("rigidity"));
         FatalIOErrorInFunction(rigidityDict)
             << "Entry 'stress elastic' in " << rigidityDict.name()
             << " needs 'elasticity { active true; }'"
@@ -270,7 +298,52 @@ void Foam::rigidPlasticRheology::readControls()
             << " acts on the rigid regions and the elastic strain: it needs"
             << " 'rigidity' or 'elasticity' active" << exit(FatalIOError);
     }
+}
 
+
+void Foam::rigidPlasticRheology::readSelectableModels()
+{
+    // One model per sub-dictionary named by a selectable type, in the
+    // order of the file; a re-read re-reads them (and builds new ones)
+    for (const entry& e : *this)
+    {
+        if (!e.isDict() || !rheologyModel::selectable(e.keyword()))
+        {
+            continue;
+        }
+        const label i = modelTypes_.find(e.keyword());
+        if (i >= 0)
+        {
+            models_[i].read(e.dict());
+        }
+        else
+        {
+            modelTypes_.append(e.keyword());
+            models_.append(rheologyModel::New(e.keyword(), *fields_, e.dict()));
+        }
+    }
+    // A sub-dictionary removed at run time: the model is off
+    forAll(models_, i)
+    {
+        if (!findDict(modelTypes_[i]))
+        {
+            models_[i].read(modelDict(modelTypes_[i]));
+        }
+    }
+}
+
+
+void Foam::rigidPlasticRheology::readControls()
+{
+    readPhase();
+    if (!fields_)
+    {
+        makeFields();
+    }
+    checkKeywords();
+    readSelectableModels();
+    readBuiltInModels();
+    readCracks();
     updateParameters();
 
     stress_.writeOpt() = active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
@@ -295,6 +368,9 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     friction_(),
     thermal_(),
     cracks_(),
+    fields_(),
+    models_(),
+    modelTypes_(),
     stress_
     (
         IOobject
@@ -314,6 +390,19 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::rigidPlasticRheology::anySelectableActive() const
+{
+    for (const rheologyModel& model : models_)
+    {
+        if (model.active())
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
 
 Foam::tmp<Foam::fvVectorMatrix>
 Foam::rigidPlasticRheology::divStress(volVectorField& U) const
@@ -335,10 +424,19 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
         tEqn.ref() += friction_->divStress
         (
             U,
-            mesh_.lookupObject<volScalarField>("rho"),
-            mesh_.lookupObject<volScalarField>("p"),
+            fields_->rho,
+            fields_->p,
             rigidity_->active() ? &rigidity_->rigid() : nullptr
         );
+    }
+
+    // The run-time selectable models (e.g. herschelBulkley)
+    for (const rheologyModel& model : models_)
+    {
+        if (model.active())
+        {
+            tEqn.ref() += model.divStress(U);
+        }
     }
 
     return tEqn;
@@ -358,12 +456,14 @@ Foam::tmp<Foam::volSymmTensorField> Foam::rigidPlasticRheology::wallStress
     }
     if (friction_->active())
     {
-        ttau.ref() += friction_->stress
-        (
-            U,
-            mesh_.lookupObject<volScalarField>("rho"),
-            mesh_.lookupObject<volScalarField>("p")
-        );
+        ttau.ref() += friction_->stress(U, fields_->rho, fields_->p);
+    }
+    for (const rheologyModel& model : models_)
+    {
+        if (model.active())
+        {
+            ttau.ref() += model.stress();
+        }
     }
     return ttau;
 }
@@ -402,56 +502,61 @@ void Foam::rigidPlasticRheology::solveTemperature
 }
 
 
+void Foam::rigidPlasticRheology::correctCracks()
+{
+    cracks_->update();
+    volScalarField& c = criterion_->cohesion();
+    if (!criterion_->cohesionParameter().varying())
+    {
+        // The uniform value: last step's cut cells are whole again
+        c = dimensionedScalar
+        (
+            c.name(),
+            c.dimensions(),
+            criterion_->cohesionParameter().uniformValue()
+        );
+    }
+    cracks_->cutCohesion(c);
+    if (elasticity_->active())
+    {
+        // The stored strain, released across the cracks of this step
+        // before the rigid test takes its stress
+        cracks_->releaseElasticStrain(elasticity_->E());
+    }
+    rigidity_->setCrackFaces(&cracks_->crackFaces());
+}
+
+
+void Foam::rigidPlasticRheology::correctRigidity()
+{
+    // The test takes the elastic stress of the stored strain, the stress
+    // the momentum equation of this step applied (elasticStrain::divStress)
+    const tmp<volSymmTensorField> tau
+    (
+        rigidity_->stress() == rigidRegions::stressSource::elastic
+      ? elasticity_->stress()
+      : rigidity_->strainRateStress(fields_->U, fields_->rho)
+    );
+    rigidity_->correct
+    (
+        fields_->U, fields_->phi, fields_->rho, fields_->p, tau()
+    );
+}
+
+
 void Foam::rigidPlasticRheology::correct()
 {
     // Surface cracks: no cohesion in the cells they cut, no elastic strain
     // across them, no rigid body across them
     if (cracks_->active())
     {
-        cracks_->update();
-        volScalarField& c = criterion_->cohesion();
-        if (!criterion_->cohesionParameter().varying())
-        {
-            // The uniform value: last step's cut cells are whole again
-            c = dimensionedScalar
-            (
-                c.name(),
-                c.dimensions(),
-                criterion_->cohesionParameter().uniformValue()
-            );
-        }
-        cracks_->cutCohesion(c);
-        if (elasticity_->active())
-        {
-            // The stored strain, released across the cracks of this step
-            // before the rigid test takes its stress
-            cracks_->releaseElasticStrain
-            (
-                mesh_.lookupObjectRef<volSymmTensorField>("E")
-            );
-        }
-        rigidity_->setCrackFaces(&cracks_->crackFaces());
+        correctCracks();
     }
 
-    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
-    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
-
-    // Rigid regions (thesis 2.5.2.5): after the pressure correction. The
-    // test takes the elastic stress of the stored strain, the stress the
-    // momentum equation of this step applied (elasticStrain::divStress)
+    // Rigid regions (thesis 2.5.2.5): after the pressure correction
     if (rigidity_->active())
     {
-        volVectorField& U = mesh_.lookupObjectRef<volVectorField>("U");
-        surfaceScalarField& phi =
-            mesh_.lookupObjectRef<surfaceScalarField>("phi");
-
-        const tmp<volSymmTensorField> tau
-        (
-            rigidity_->stress() == rigidRegions::stressSource::elastic
-          ? elasticity_->stress()
-          : rigidity_->strainRateStress(U, rho)
-        );
-        rigidity_->correct(U, phi, rho, p, tau());
+        correctRigidity();
     }
 
     // elasticity: strain update (eq 3.4) from the velocity and flux after
@@ -461,32 +566,21 @@ void Foam::rigidPlasticRheology::correct()
     if (cracks_->active() && elasticity_->active())
     {
         // and none across the cracks from this step's rate either
-        cracks_->releaseElasticStrain
-        (
-            mesh_.lookupObjectRef<volSymmTensorField>("E")
-        );
+        cracks_->releaseElasticStrain(elasticity_->E());
         elasticity_->updateStress();
     }
 
-    const volScalarField& alpha =
-        mesh_.lookupObject<volScalarField>(alphaName());
-
-    // The budget of the dense phase: its volume and kinetic energy
+    for (rheologyModel& model : models_)
     {
-        const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
-        const scalarField& V = mesh_.V();
-        const scalarField& a = alpha.primitiveField();
-        const scalar volume = gSum(a*V);
-        const scalar kinetic =
-            gSum(0.5*a*rho.primitiveField()*magSqr(U.primitiveField())*V);
-        Info<< "Dense phase " << phaseName_ << ": volume "
-            << setprecision(15) << volume << " kineticEnergy " << kinetic
-            << setprecision(IOstream::defaultPrecision()) << endl;
+        if (model.active())
+        {
+            model.correct();
+        }
     }
 
     if (mesh_.time().writeTime())
     {
-        stress_ = alpha*(shearStress() - p*symmTensor::I);
+        stress_ = fields_->alpha*(shearStress() - fields_->p*symmTensor::I);
     }
 }
 
@@ -494,22 +588,37 @@ void Foam::rigidPlasticRheology::correct()
 Foam::tmp<Foam::volSymmTensorField>
 Foam::rigidPlasticRheology::shearStress() const
 {
-    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
-    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
-    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
-
     if (elasticity_->active())
     {
         // k_em E: weighted by alpha below
-        return
-            elasticity_->modulus()
-           *mesh_.lookupObject<volSymmTensorField>("E");
+        return elasticity_->modulus()*elasticity_->E();
     }
     if (friction_->active())
     {
-        return friction_->stress(U, rho, p);
+        return friction_->stress(fields_->U, fields_->rho, fields_->p);
     }
-    return rigidity_->strainRateStress(U, rho);
+    if (anySelectableActive())
+    {
+        // The selectable models' stresses (alpha-weighted already)
+        tmp<volSymmTensorField> ttau
+        (
+            new volSymmTensorField
+            (
+                IOobject("shearStress", mesh_.time().timeName(), mesh_),
+                mesh_,
+                dimensionedSymmTensor(dimPressure, Zero)
+            )
+        );
+        for (const rheologyModel& model : models_)
+        {
+            if (model.active())
+            {
+                ttau.ref() += model.stress();
+            }
+        }
+        return ttau;
+    }
+    return rigidity_->strainRateStress(fields_->U, fields_->rho);
 }
 
 
@@ -521,6 +630,13 @@ Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
     if (elasticity_->active())
     {
         factor = min(factor, elasticity_->deltaTFactor());
+    }
+    for (const rheologyModel& model : models_)
+    {
+        if (model.active())
+        {
+            factor = min(factor, model.deltaTFactor());
+        }
     }
 
     return factor;

@@ -65,10 +65,19 @@ Description
     reads in its keywords(), beside its read(). 'phase' must name the
     denser phase of constant/transportProperties.
 
-    Every sub-dictionary but 'temperature' and 'cracks' needs its 'active'
-    switch; the
-    parameters of an active model are required, those of an inactive one are
-    checked if given. With every model inactive the solver is interFoam.
+    One rule for every sub-dictionary (rheologyModel::readActive): a
+    sub-dictionary present builds the model, 'active' is optional in it
+    (default true) and 'active false;' switches the model off; a missing
+    sub-dictionary is a model that is off. The parameters of an active
+    model are required, those of an inactive one are checked if given.
+    With every model inactive the solver is interFoam.
+
+    Besides the built-in models above, any run-time selectable model
+    (rheologyModel.H, e.g. herschelBulkley) is built from a sub-dictionary
+    named by its type; the active ones are held in a list and add their
+    divStress, correct, deltaTFactor and stress to the composite's. The
+    models get the solver's fields as references (rheologyFields.H), built
+    once here.
 
     With the temperature active (thermalModel: field T, read from the start
     time), modulus and yieldStrain of 'elasticity' and cohesion of
@@ -100,7 +109,10 @@ Description
       the elastic stress of the stored strain, the stress this step's
       momentum equation applied; the projection of U and phi), and the
       elastic strain update from the projected U and phi, so that a rigid
-      body stores no strain from the motion the projection discarded.
+      body stores no strain from the motion the projection discarded Then the
+      selectable models' correct().
+    The solver prints the dense phase's volume and kinetic energy after
+    correct() (densePhaseBudget.H).
 
 SourceFiles
     rigidPlasticRheology.C
@@ -120,6 +132,8 @@ SourceFiles
 #include "internalFriction.H"
 #include "thermalModel.H"
 #include "crackFeedback.H"
+#include "rheologyModel.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -162,16 +176,45 @@ class rigidPlasticRheology
         //- Surface cracks acting back on the flow
         autoPtr<crackFeedback> cracks_;
 
+        //- The solver's fields, for the models (built once)
+        autoPtr<rheologyFields> fields_;
+
+        //- The run-time selectable models of the file and their keywords
+        PtrList<rheologyModel> models_;
+        wordList modelTypes_;
+
         //- The stress of the dense phase, -p I + tau ("stress"), written
         volSymmTensorField stress_;
 
 
     // Private Member Functions
 
-        //- The sub-dictionary, or a FatalIOError naming it
-        const dictionary& modelDict(const word& name) const;
+        //- The sub-dictionary; a missing one is '{ active false; }'
+        dictionary modelDict(const word& name) const;
+
+        //- The solver's fields (U, phi, rho, p, the dense phase's alpha)
+        void makeFields();
+
+        //- 'phase': a phase of transportProperties, the denser one
+        void readPhase();
+
+        //- temperature, elasticity, rigidity and friction
+        void readBuiltInModels();
+
+        //- cracks (after rigidity and elasticity, which it acts on)
+        void readCracks();
+
+        //- The run-time selectable models of the sub-dictionaries present
+        void readSelectableModels();
 
         void readControls();
+
+        //- The cracks' step of correct(): cohesion cut, elastic strain
+        //  released across them, crack faces closed to the rigid bodies
+        void correctCracks();
+
+        //- The rigid regions' step of correct(): test and projection
+        void correctRigidity();
 
         //- The density of a phase from constant/transportProperties (zero
         //  if it cannot be found)
@@ -212,30 +255,19 @@ public:
         //- Name of the dense phase's volume fraction field
         word alphaName() const { return "alpha." + phaseName_; }
 
-        const elasticStrain& elasticity() const { return *elasticity_; }
-        const mohrCoulomb& criterion() const { return *criterion_; }
-        const rigidRegions& rigidity() const { return *rigidity_; }
-        const internalFriction& friction() const { return *friction_; }
-        const thermalModel& thermal() const { return *thermal_; }
-        const crackFeedback& cracks() const { return *cracks_; }
+        //- The solver's fields the models work on
+        const rheologyFields& fields() const { return *fields_; }
 
-        //- The cohesion per cell [Pa] (uniform unless a function of T)
-        const volScalarField& cohesion() const
-        {
-            return criterion_->cohesion();
-        }
-
-        //- The cohesion for a modifier applied after solveTemperature()
-        //  (e.g. a crack mask); solveTemperature() re-evaluates it from T
-        //  when it is a function of T
-        volScalarField& cohesion() { return criterion_->cohesion(); }
+        //- Any run-time selectable model on
+        bool anySelectableActive() const;
 
         //- Any model on: otherwise the solver is plain interFoam
         bool active() const
         {
             return
                 elasticity_->active() || rigidity_->active()
-             || friction_->active() || thermal_->active();
+             || friction_->active() || thermal_->active()
+             || anySelectableActive();
         }
 
 

@@ -1,4 +1,5 @@
 #include "rigidRegions.H"
+#include "rheologyModel.H"
 #include "symmetricEigen.H"
 #include "cellSize.H"
 #include "regionSplit.H"
@@ -920,7 +921,7 @@ Foam::wordList Foam::rigidRegions::keywords()
 
 void Foam::rigidRegions::read(const dictionary& dict)
 {
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
     stress_ = stressSourceNames.getOrDefault("stress", dict, stressSource::strainRate);
     report_ = dict.getOrDefault<Switch>("report", false);
     surfaceAlpha_ = dict.getOrDefault<scalar>("surfaceAlpha", 0.01);

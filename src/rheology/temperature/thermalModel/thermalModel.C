@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "thermalModel.H"
+#include "rheologyModel.H"
 #include "faceMinimum.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
@@ -115,7 +116,7 @@ void Foam::thermalModel::read(const dictionary* dictPtr)
 
     using rheologyParameters::sign;
     const dictionary& dict = *dictPtr;
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
 
     conductivity_ = rheologyParameters::read
     (
@@ -165,6 +166,79 @@ const Foam::volScalarField& Foam::thermalModel::T() const
 }
 
 
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::thermalModel::capacity(const volScalarField& alpha) const
+{
+    // Capacity of the time derivative: the old dense-phase fraction (see
+    // the header), kept above capacityMin so that an empty cell keeps T
+    const scalarField& alphaOld = alpha.oldTime().primitiveField();
+    tmp<volScalarField::Internal> tcapacity
+    (
+        new volScalarField::Internal
+        (
+            IOobject
+            (
+                "thermalCapacity",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    volScalarField::Internal& c = tcapacity.ref();
+    forAll(c, celli)
+    {
+        c[celli] = min(max(alphaOld[celli], capacityMin), scalar(1));
+    }
+    return tcapacity;
+}
+
+
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::thermalModel::coolingRate(const volScalarField& alpha) const
+{
+    // Surface cooling rate r = a_s (h + h_r)/(rho c_p) [1/s], with the
+    // surface area density of the dense phase a_s = 2 alpha |grad alpha|
+    // and h_r linearised about the old temperature
+    const scalar rhoCp = density_*specificHeat_;
+    const scalar Tamb = ambientTemperature_;
+    tmp<volScalarField::Internal> trate
+    (
+        new volScalarField::Internal
+        (
+            IOobject
+            (
+                "coolingRate",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(inv(dimTime), Zero)
+        )
+    );
+    volScalarField::Internal& rate = trate.ref();
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    const scalarField& T0 = TPtr_->oldTime().primitiveField();
+    forAll(rate, celli)
+    {
+        const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
+        const scalar areaDensity = 2*a*mag(gradAlpha[celli]);
+        const scalar Tc = max(T0[celli], scalar(0));
+        const scalar hr =
+            emissivity_*sigmaSB*(sqr(Tc) + sqr(Tamb))*(Tc + Tamb);
+        rate[celli] = areaDensity*(heatTransferCoefficient_ + hr)/rhoCp;
+    }
+    return trate;
+}
+
+
 void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
 {
     if (!active_)
@@ -175,31 +249,6 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
     volScalarField& T = *TPtr_;
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>(alphaName_);
-    const scalarField& alphaOld = alpha.oldTime().primitiveField();
-    const scalar rhoCp = density_*specificHeat_;
-    const scalar Tamb = ambientTemperature_;
-
-    // Capacity of the time derivative: the old dense-phase fraction (see
-    // the header), kept above capacityMin so that an empty cell keeps T
-    volScalarField::Internal capacity
-    (
-        IOobject
-        (
-            "thermalCapacity",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(dimless, Zero)
-    );
-    forAll(capacity, celli)
-    {
-        capacity[celli] =
-            min(max(alphaOld[celli], capacityMin), scalar(1));
-    }
 
     // Conduction through the dense phase only: alpha_f kappa on the faces
     const surfaceScalarField kappaf
@@ -208,50 +257,21 @@ void Foam::thermalModel::correct(const surfaceScalarField& alphaPhi)
         dimensionedScalar("kappa", dimViscosity, diffusivity())
        *faceFraction(alpha, "alphaMinT")
     );
+    const tmp<volScalarField::Internal> tcapacity(capacity(alpha));
+    const tmp<volScalarField::Internal> tcooling(coolingRate(alpha));
+    const volScalarField::Internal& cooling = tcooling();
 
-    // Surface cooling rate r = a_s (h + h_r)/(rho c_p) [1/s], with the
-    // surface area density of the dense phase a_s = 2 alpha |grad alpha|
-    // and h_r linearised about the old temperature
-    volScalarField::Internal coolingRate
-    (
-        IOobject
-        (
-            "coolingRate",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(inv(dimTime), Zero)
-    );
-    {
-        const volVectorField gradAlpha(fvc::grad(alpha));
-        const scalarField& T0 = T.oldTime().primitiveField();
-        forAll(coolingRate, celli)
-        {
-            const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
-            const scalar areaDensity = 2*a*mag(gradAlpha[celli]);
-            const scalar Tc = max(T0[celli], scalar(0));
-            const scalar hr =
-                emissivity_*sigmaSB*(sqr(Tc) + sqr(Tamb))*(Tc + Tamb);
-            coolingRate[celli] =
-                areaDensity*(heatTransferCoefficient_ + hr)/rhoCp;
-        }
-    }
-
-    const dimensionedScalar TambD("Tamb", dimTemperature, Tamb);
+    const dimensionedScalar TambD("Tamb", dimTemperature, ambientTemperature_);
 
     fvScalarMatrix TEqn
     (
-        capacity*fvm::ddt(T)
+        tcapacity()*fvm::ddt(T)
       + fvm::div(alphaPhi, T, "div(phi,T)")
       - fvm::Sp(fvc::div(alphaPhi), T)
       - fvm::laplacian(kappaf, T)
      ==
-      - fvm::Sp(coolingRate, T)
-      + coolingRate*TambD
+      - fvm::Sp(cooling, T)
+      + cooling*TambD
     );
     TEqn.relax();
     TEqn.solve();

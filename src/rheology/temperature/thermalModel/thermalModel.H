@@ -115,6 +115,20 @@ class thermalModel
         //  naming the dictionary
         void makeField(const dictionary& dict);
 
+        //- The capacity of the time derivative: the old alpha, floored at
+        //  capacityMin
+        tmp<volScalarField::Internal> capacity
+        (
+            const volScalarField& alpha
+        ) const;
+
+        //- The surface cooling rate a_s (h + h_r)/(rho c_p) [1/s], h_r
+        //  linearised about the old temperature
+        tmp<volScalarField::Internal> coolingRate
+        (
+            const volScalarField& alpha
+        ) const;
+
 
 public:
 
