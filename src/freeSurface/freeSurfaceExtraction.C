@@ -207,7 +207,7 @@ tmp<volSymmTensorField> cellStress
         case stressType::strainRate:
         {
             // sigma = -rho D dx^2/dt (thesis 2.5.2.5; docs/sand.md)
-            const scalar rho = settings.denseDensity(mesh.time());
+            const scalar rho = settings.denseDensity();
             const scalar dt =
                 settings.deltaT > 0 ? settings.deltaT : mesh.time().deltaTValue();
 

@@ -6,6 +6,7 @@
 #include "IOdictionary.H"
 #include "volFields.H"
 #include "dictionaryKeywords.H"
+#include "phaseDensity.H"
 #include "floatingPointTrapsOff.H"
 #include "OSspecific.H"
 
@@ -69,7 +70,86 @@ Foam::dictionary readOptionalDict
     return Foam::IOdictionary(io);
 }
 
+
+// A dictionary of constant/: the solver's own copy when the settings are
+// made inside a solver (the surfaceCracks function object: the solver read
+// rheologyProperties and transportProperties once), else the file
+Foam::dictionary caseDict(const Foam::Time& runTime, const Foam::word& name)
+{
+    const Foam::objectRegistry* meshPtr =
+        runTime.cfindObject<Foam::objectRegistry>
+        (
+            Foam::polyMesh::defaultRegion
+        );
+    if (meshPtr && meshPtr->foundObject<Foam::IOdictionary>(name))
+    {
+        return meshPtr->lookupObject<Foam::IOdictionary>(name);
+    }
+    return readOptionalDict(runTime, name, runTime.constant());
+}
+
+
+// A positive finite number of the dictionary, if given: a FatalIOError
+// naming the file and keyword otherwise
+void readPositive
+(
+    const Foam::dictionary& dict,
+    const Foam::fileName& dictPath,
+    const Foam::word& keyword,
+    Foam::scalar& value
+)
+{
+    if (dict.readIfPresent(keyword, value) && !(value > 0 && value < Foam::GREAT))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << keyword << "' in " << dictPath << ": " << value
+            << " is not a positive finite number" << Foam::exit(Foam::FatalIOError);
+    }
+}
+
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::freeSurfaceSettings::readAlphaName(const dictionary& dict)
+{
+    if (dict.readIfPresent("field", alphaName))
+    {
+        return;
+    }
+    word phase;
+    if (!rheologyDict.readIfPresent("phase", phase))
+    {
+        FatalIOErrorInFunction(dict)
+            << "No 'field' in system/" << dictName << " and no 'phase' in "
+            << "constant/rheologyProperties: name the volume fraction "
+            << "field of the dense phase with 'field'"
+            << exit(FatalIOError);
+    }
+    alphaName = "alpha." + phase;
+}
+
+
+void Foam::freeSurfaceSettings::readFormats(const dictionary& dict)
+{
+    wordList formats(1, word("vtp"));
+    dict.readIfPresent("formats", formats);
+    for (const word& format : formats)
+    {
+        if (format == "obj")
+        {
+            writeObj = true;
+        }
+        else if (format != "vtp")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown format '" << format << "' in 'formats' of "
+                << dictPath << ": vtp and obj are known"
+                << exit(FatalIOError);
+        }
+    }
+}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -110,7 +190,9 @@ Foam::freeSurfaceSettings::freeSurfaceSettings
     pressureName("p"),
     rho(-1),
     deltaT(-1),
-    writeObj(false)
+    writeObj(false),
+    rheologyDict(),
+    transportDict()
 {
     const dictionary dict
     (
@@ -131,28 +213,11 @@ Foam::freeSurfaceSettings::freeSurfaceSettings
         dictionaryKeywords::join({keywords(), otherKeywords})
     );
 
-    if (!dict.readIfPresent("field", alphaName))
-    {
-        const dictionary rheology
-        (
-            readOptionalDict
-            (
-                runTime,
-                "rheologyProperties",
-                runTime.constant()
-            )
-        );
-        word phase;
-        if (!rheology.readIfPresent("phase", phase))
-        {
-            FatalIOErrorInFunction(dict)
-                << "No 'field' in system/" << dictName << " and no 'phase' in "
-                << "constant/rheologyProperties: name the volume fraction "
-                << "field of the dense phase with 'field'"
-                << exit(FatalIOError);
-        }
-        alphaName = "alpha." + phase;
-    }
+    // The case's dictionaries, read once here
+    rheologyDict = caseDict(runTime, "rheologyProperties");
+    transportDict = caseDict(runTime, "transportProperties");
+
+    readAlphaName(dict);
 
     dict.readIfPresent("isoValue", isoValue);
     if (!(isoValue > 0 && isoValue < 1))
@@ -168,35 +233,9 @@ Foam::freeSurfaceSettings::freeSurfaceSettings
     elasticStressGiven = dict.readIfPresent("elasticStress", elasticName);
     dict.readIfPresent("pressure", pressureName);
 
-    if (dict.readIfPresent("rho", rho) && !(rho > 0 && rho < GREAT))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'rho' in " << dictPath << ": " << rho
-            << " is not a positive finite number" << exit(FatalIOError);
-    }
-    if (dict.readIfPresent("deltaT", deltaT) && !(deltaT > 0 && deltaT < GREAT))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'deltaT' in " << dictPath << ": " << deltaT
-            << " is not a positive finite number" << exit(FatalIOError);
-    }
-
-    wordList formats(1, word("vtp"));
-    dict.readIfPresent("formats", formats);
-    for (const word& format : formats)
-    {
-        if (format == "obj")
-        {
-            writeObj = true;
-        }
-        else if (format != "vtp")
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown format '" << format << "' in 'formats' of "
-                << dictPath << ": vtp and obj are known"
-                << exit(FatalIOError);
-        }
-    }
+    readPositive(dict, dictPath, "rho", rho);
+    readPositive(dict, dictPath, "deltaT", deltaT);
+    readFormats(dict);
 }
 
 
@@ -266,16 +305,8 @@ void Foam::freeSurfaceSettings::checkFields(const fvMesh& mesh)
             // The default stress: a case without elasticity (or its time 0)
             // has no elastic stress. The strain-rate estimate needs the
             // density; without it there is no stress to sample
-            const dictionary transport
-            (
-                readOptionalDict
-                (
-                    mesh.time(), "transportProperties", mesh.time().constant()
-                )
-            );
-            const dictionary* phaseDict = transport.findDict(phaseName());
             const bool haveDensity =
-                rho > 0 || (phaseDict && phaseDict->found("rho"));
+                rho > 0 || phaseDensity::given(transportDict, phaseName());
             stress = haveDensity ? stressType::strainRate : stressType::none;
             Info<< "Note: no elastic stress " << elasticName << " in " << where
                 << " (elasticity off?): the default 'stress elastic' of "
@@ -307,23 +338,18 @@ Foam::word Foam::freeSurfaceSettings::phaseName() const
 }
 
 
-Foam::scalar Foam::freeSurfaceSettings::denseDensity(const Time& runTime) const
+Foam::scalar Foam::freeSurfaceSettings::denseDensity() const
 {
     if (rho > 0)
     {
         return rho;
     }
 
-    const dictionary transport
-    (
-        readOptionalDict(runTime, "transportProperties", runTime.constant())
-    );
     const word phase(phaseName());
-    const dictionary* phaseDict = transport.findDict(phase);
-    scalar value = -1;
-    if (!phaseDict || !phaseDict->readIfPresent("rho", value) || !(value > 0))
+    const scalar value = phaseDensity::read(transportDict, phase, -1);
+    if (!(value > 0))
     {
-        FatalIOErrorInFunction(transport)
+        FatalIOErrorInFunction(transportDict)
             << "stress strainRate needs the density of phase '" << phase
             << "': give 'rho' in system/" << dictName << " or "
             << phase << " { rho ...; } in constant/transportProperties"

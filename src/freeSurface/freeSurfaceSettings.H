@@ -56,6 +56,15 @@ namespace Foam
 
 class freeSurfaceSettings
 {
+    // Private Member Functions
+
+        //- 'field', or alpha.<phase> of rheologyProperties
+        void readAlphaName(const dictionary& dict);
+
+        //- 'formats': vtp, obj
+        void readFormats(const dictionary& dict);
+
+
 public:
 
     enum class stressType { none, elastic, pressureElastic, strainRate };
@@ -99,6 +108,11 @@ public:
     //- Write OBJ beside the VTP
     bool writeObj;
 
+    //- constant/rheologyProperties and constant/transportProperties, read
+    //  once (the solver's own copies inside a solver; empty when absent)
+    dictionary rheologyDict;
+    dictionary transportDict;
+
     //- The keywords read (the check of unknown ones, dictionaryKeywords.H):
     //  a new keyword read by the constructor is added here
     static wordList keywords();
@@ -121,7 +135,7 @@ public:
 
     //- The density for the strainRate stress (from the settings or
     //  constant/transportProperties); FatalIOError if neither has it
-    scalar denseDensity(const Time& runTime) const;
+    scalar denseDensity() const;
 
     //- The phase name: alpha.sand -> sand
     word phaseName() const;

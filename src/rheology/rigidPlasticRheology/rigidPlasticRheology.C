@@ -5,6 +5,7 @@
 #include "rigidPlasticRheology.H"
 #include "rheologyParameters.H"
 #include "dictionaryKeywords.H"
+#include "phaseDensity.H"
 #include "floatingPointTrapsOff.H"
 #include "OSspecific.H"
 #include "fvm.H"
@@ -110,14 +111,10 @@ Foam::scalar Foam::rigidPlasticRheology::phaseDensity(const word& phase) const
     {
         return 0;
     }
-    const dictionary& transport =
-        mesh_.lookupObject<IOdictionary>("transportProperties");
-    const dictionary* phaseDict = transport.findDict(phase);
-    if (!phaseDict || !phaseDict->found("rho"))
-    {
-        return 0;
-    }
-    return dimensionedScalar("rho", dimDensity, *phaseDict).value();
+    return Foam::phaseDensity::read
+    (
+        mesh_.lookupObject<IOdictionary>("transportProperties"), phase, 0
+    );
 }
 
 
