@@ -232,8 +232,7 @@ Foam::crackFeedback::crackFeedback
         ),
         mesh,
         dimensionedVector(dimless, Zero)
-    ),
-    nPlanes_(0)
+    )
 {
     read(dict);
 }
@@ -400,7 +399,6 @@ void Foam::crackFeedback::update()
     crackFaces_ = false;
     crackCut_ = dimensionedScalar(dimless, Zero);
     crackNormal_ = dimensionedVector(dimless, Zero);
-    nPlanes_ = 0;
 
     // The surfaceCracks function object registers the crack planes when it
     // is built, before the first step: none means no publisher
@@ -419,7 +417,6 @@ void Foam::crackFeedback::update()
     }
 
     const List<crackPlane> planes(sweptPlanes(*published, depth_));
-    nPlanes_ = planes.size();
     if (planes.empty())
     {
         return;

@@ -76,9 +76,6 @@ class crackFeedback
         //- Unit normal of the crack plane in the cut cells
         volVectorField crackNormal_;
 
-        //- Crack planes seen at the last update
-        label nPlanes_;
-
 
     // Private Member Functions
 
@@ -102,8 +99,6 @@ public:
 
     bool active() const { return active_; }
 
-    scalar depth() const { return depth_; }
-
     //- Find the crack faces and cut cells of the published crack edges;
     //  FatalIOError (naming 'cracks' of rheologyProperties) when no
     //  surfaceCracks function object registered the crackPlanes
@@ -116,10 +111,6 @@ public:
     void releaseElasticStrain(volSymmTensorField& E) const;
 
     const boolList& crackFaces() const { return crackFaces_; }
-
-    const volScalarField& crackCut() const { return crackCut_; }
-
-    label nPlanes() const { return nPlanes_; }
 };
 
 

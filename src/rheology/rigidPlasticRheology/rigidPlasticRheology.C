@@ -51,7 +51,7 @@ Foam::IOobject rheologyPropertiesIO(const Foam::fvMesh& mesh)
             FUNCTION_NAME, __FILE__, __LINE__, io.objectPath()
         )   << "Cannot read " << io.objectPath() << Foam::nl
             << "    rigidPlasticInterFoam needs constant/rheologyProperties"
-            << " with the keywords phase, elasticity, rigidity and friction"
+            << " with at least the keyword phase (docs/architecture.md)"
             << Foam::exit(Foam::FatalIOError);
     }
 
