@@ -38,6 +38,7 @@ Description
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "IOmanip.H"
 #include "fvcSmooth.H"
 #include "rigidPlasticRheology.H"
 #include "coulombFrictionFvPatchVectorField.H"
@@ -147,6 +148,7 @@ int main(int argc, char *argv[])
             rheology.findRigidBodies();
             #include "rigidProjection.H"
             rheology.correct();
+            #include "densePhaseBudget.H"
         }
 
         runTime.write();

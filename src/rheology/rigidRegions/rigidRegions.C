@@ -4,6 +4,7 @@
 
 #include "rigidRegions.H"
 #include "startTimeField.H"
+#include "rheologyModel.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -112,7 +113,7 @@ Foam::wordList Foam::rigidRegions::keywords()
 
 void Foam::rigidRegions::read(const dictionary& dict)
 {
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
     stress_ = stressSourceNames.getOrDefault("stress", dict, stressSource::strainRate);
     report_ = dict.getOrDefault<Switch>("report", false);
     surfaceAlpha_ = dict.getOrDefault<scalar>("surfaceAlpha", 0.01);

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "thermalModel.H"
+#include "rheologyModel.H"
 #include "faceMinimum.H"
 #include "rheologyParameters.H"
 #include "Switch.H"
@@ -115,7 +116,7 @@ void Foam::thermalModel::read(const dictionary* dictPtr)
 
     using rheologyParameters::sign;
     const dictionary& dict = *dictPtr;
-    active_ = dict.get<Switch>("active");
+    active_ = rheologyModel::readActive(dict);
 
     conductivity_ = rheologyParameters::read
     (
