@@ -31,6 +31,17 @@ $<TARGET_FILE:VTK::CommonDataModel> $<TARGET_FILE:VTK::CommonCore>
 enable_testing()
 include(GoogleTest)
 
+# crevasse_library(NAME SOURCES files... [PUBLIC libs...] [PRIVATE libs...] [OPTIONS flags...]):
+# a geometry library with its include/ folder public, C++17 and -Wall -Wextra.
+function(crevasse_library name)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE;OPTIONS")
+    add_library(${name} ${arg_SOURCES})
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+    target_compile_features(${name} PUBLIC cxx_std_17)
+    target_compile_options(${name} PRIVATE -Wall -Wextra ${arg_OPTIONS})
+endfunction()
+
 # Each part adds its library, commands and tests; listed in dependency order.
 foreach(part
         src/surface

@@ -2,18 +2,18 @@
 # for the nearest-crack distance (in src/crackDistance.cpp).
 find_package(CGAL REQUIRED)
 
-add_library(crevasseCracks
-    src/element.cpp
-    src/dictionary.cpp
-    src/parameters.cpp
-    src/crackSurface.cpp
-    src/crackStress.cpp
-    src/crackTopology.cpp
-    src/crackRegistry.cpp
-    src/output.cpp
-    src/crackDistance.cpp
-)
-target_include_directories(crevasseCracks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(crevasseCracks PUBLIC crevasseSurface Eigen3::Eigen PRIVATE CGAL::CGAL)
-# sqrt without the errno branch (results are the same IEEE values).
-target_compile_options(crevasseCracks PRIVATE -Wall -Wextra -fno-math-errno)
+crevasse_library(crevasseCracks
+    SOURCES
+        src/element.cpp
+        src/dictionary.cpp
+        src/parameters.cpp
+        src/crackSurface.cpp
+        src/crackStress.cpp
+        src/crackTopology.cpp
+        src/crackRegistry.cpp
+        src/output.cpp
+        src/crackDistance.cpp
+    PUBLIC crevasseSurface Eigen3::Eigen
+    PRIVATE CGAL::CGAL
+    # sqrt without the errno branch (results are the same IEEE values).
+    OPTIONS -fno-math-errno)

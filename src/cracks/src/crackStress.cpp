@@ -37,7 +37,7 @@ void CrackSurface::setResponse(int v, double variation) {
         return;
     }
     Vec3 N = Vec3::Zero();
-    for (int t : vertexTris_[v]) N += frames_[t].area * frames_[t].n;
+    for (int t : mesh_.pointTriangles[v]) N += frames_[t].area * frames_[t].n;
     N = N.norm() > 0 ? Vec3(N.normalized()) : Vec3::UnitZ();
     Vec3 axis = N.cross(std::abs(N.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
     axis.normalize();
@@ -48,12 +48,12 @@ void CrackSurface::setResponse(int v, double variation) {
         const double angle = kPi * k / kResponseDirections;
         const Vec3 d = std::cos(angle) * axis + std::sin(angle) * N.cross(axis);
         SeparationSums sums;
-        for (int t : vertexTris_[v]) {
+        for (int t : mesh_.pointTriangles[v]) {
             const Vec2 dl(d.dot(frames_[t].u), d.dot(frames_[t].v));
             const Mat2 unit = dl * dl.transpose();
-            sums.add(cornerForce(ops_[t], unit, cornerOf(tris_[t], v)), Vec3::Zero());
+            sums.add(cornerForce(ops_[t], unit, cornerOf(mesh_.triangles[t], v)), Vec3::Zero());
         }
-        const double r = vertexTris_[v].size() < 2 ? 0.0 : std::max(0.0, largestEigen(sums.tensor()).value);
+        const double r = mesh_.pointTriangles[v].size() < 2 ? 0.0 : std::max(0.0, largestEigen(sums.tensor()).value);
         response_[v0 * kResponseDirections + k] = r;
         sum += r;
     }
@@ -109,18 +109,18 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool ar
     // wedges outside the kinks of a crack are covered; ahead of a crack nothing is). That is
     // a distance in metres, the same on any mesh.
     const double L = params_.stressShadow;
-    const Vec3 P = points_[a], d = points_[b] - points_[a];
+    const Vec3 P = mesh_.points[a], d = mesh_.points[b] - mesh_.points[a];
     const double len2 = d.squaredNorm();
     if (!(len2 > 0.0)) return;
     Vec3 N = Vec3::Zero();
-    for (int t : vertexTris_[a]) N += frames_[t].area * frames_[t].n;
-    for (int t : vertexTris_[b]) N += frames_[t].area * frames_[t].n;
+    for (int t : mesh_.pointTriangles[a]) N += frames_[t].area * frames_[t].n;
+    for (int t : mesh_.pointTriangles[b]) N += frames_[t].area * frames_[t].n;
     const Vec3 nWorld = d.cross(N);
     if (!(nWorld.norm() > 0.0)) return;
     const Vec3 n = nWorld.normalized();
     const double reach = kShadowReach * L;
-    const Vec3 lo = P.cwiseMin(points_[b]) - Vec3::Constant(reach), hi = P.cwiseMax(points_[b]) + Vec3::Constant(reach);
-    shadowStamp_.resize(tris_.size(), 0);
+    const Vec3 lo = P.cwiseMin(mesh_.points[b]) - Vec3::Constant(reach), hi = P.cwiseMax(mesh_.points[b]) + Vec3::Constant(reach);
+    shadowStamp_.resize(mesh_.triangles.size(), 0);
     ++shadowVisit_;
     shadowGrid_.forEachInBox(lo, hi, [&](int t) {
         if (shadowStamp_[t] == shadowVisit_) return;
@@ -155,7 +155,7 @@ void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool ar
         applyShadow(t);
         // Only a real change sends the corners back to the queue.
         if (touched && (sigma_[t] - before).norm() > 1e-6 * unshadowed_[t].norm())
-            for (int c : tris_[t]) touched->push_back(c);
+            for (int c : mesh_.triangles[t]) touched->push_back(c);
     });
 }
 
@@ -247,8 +247,8 @@ void CrackSurface::shadowAllCrackEdges() {
 
 Mat3 CrackSurface::rawSeparation(int v) const {
     SeparationSums sums;
-    for (int t : vertexTris_[v]) {
-        const int c = cornerOf(tris_[t], v);
+    for (int t : mesh_.pointTriangles[v]) {
+        const int c = cornerOf(mesh_.triangles[t], v);
         const StressParts parts = splitStress(stress(t));
         sums.add(cornerForce(ops_[t], parts.tensile, c), cornerForce(ops_[t], parts.compressive, c));
     }
@@ -294,14 +294,14 @@ inline Mat3 separationFromSums(const double* s) {
 }  // namespace
 
 void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
-    const int nP = int(points_.size());
+    const int nP = int(mesh_.points.size());
     std::vector<double>& sums = sumsScratch_;
     sums.assign(18 * std::size_t(nP), 0.0);
-    for (int t = 0; t < int(tris_.size()); ++t) {
+    for (int t = 0; t < int(mesh_.triangles.size()); ++t) {
         const StressParts parts = splitStress(stress(t));
         const bool hasTension = parts.tensile.squaredNorm() > 0.0, hasCompression = parts.compressive.squaredNorm() > 0.0;
         for (int c = 0; c < 3; ++c) {
-            double* s = sums.data() + 18 * std::size_t(tris_[t][c]);
+            double* s = sums.data() + 18 * std::size_t(mesh_.triangles[t][c]);
             if (hasTension) {
                 const Vec3 f = cornerForce(ops_[t], parts.tensile, c);
                 for (int k = 0; k < 3; ++k) s[k] += f(k);
@@ -323,8 +323,8 @@ int CrackSurface::countFailingNodes() const {
     std::vector<Mat3> zeta;
     computeAllSeparation(zeta);
     int count = 0;
-    for (int v = 0; v < int(points_.size()); ++v) {
-        if (vertexTris_[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
+    for (int v = 0; v < int(mesh_.points.size()); ++v) {
+        if (mesh_.pointTriangles[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
         const PrincipalValue pv = largestEigen(zeta[v]);
         if (pv.value > threshold(v, pv.direction)) ++count;
     }
@@ -351,10 +351,10 @@ inline void addElementForces(const Element& e, const int* tri, double sxx, doubl
 
 void CrackSurface::relax(int steps) {
     if (steps <= 0 || params_.relaxationRate == 0.0) return;
-    const std::size_t nP = points_.size(), nT = tris_.size();
+    const std::size_t nP = mesh_.points.size(), nT = mesh_.triangles.size();
     const double dt = params_.relaxationRate;
     const RelaxElement* __restrict el = relaxElements_.data();
-    const int* __restrict tris = tris_[0].data();
+    const int* __restrict tris = mesh_.triangles[0].data();
     double* __restrict sigma = sigma_[0].data();  // xx xy yy per element, contiguous
     static_assert(sizeof(Triangle) == 3 * sizeof(int) && sizeof(Vec3) == 3 * sizeof(double), "packed layout");
     forceScratch_.assign(3 * nP, 0.0);

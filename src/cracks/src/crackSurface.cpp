@@ -26,20 +26,16 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     validate(params_);
     validateInput(input);
 
-    points_ = input.points;
-    tris_ = input.triangles;
-    const int nP = int(points_.size()), nT = int(tris_.size());
+    mesh_ = EditableMesh(input);
+    const int nP = int(mesh_.points.size()), nT = int(mesh_.triangles.size());
     origin_.resize(nP);
     std::iota(origin_.begin(), origin_.end(), 0);
     version_.assign(nP, 0);
     parent_.resize(nT);
     std::iota(parent_.begin(), parent_.end(), 0);
 
-    vertexTris_.assign(nP, {});
-    for (int t = 0; t < nT; ++t)
-        for (int c : tris_[t]) vertexTris_[c].push_back(t);
     std::vector<double> variation(nP);
-    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(points_[v]);
+    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(mesh_.points[v]);
 
     for (const auto& [name, field] : input.pointData) {
         if (field.values.size() != std::size_t(nP) * field.components()) continue;
@@ -59,7 +55,7 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     relaxElements_.resize(nT);
     std::vector<double> kappa(nT);
     for (int t = 0; t < nT; ++t) {
-        const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
+        const std::array<Vec3, 3> p{mesh_.points[mesh_.triangles[t][0]], mesh_.points[mesh_.triangles[t][1]], mesh_.points[mesh_.triangles[t][2]]};
         frames_[t] = makeFrame(p);
         kappa[t] = largestSingularValue(barycentricMatrix(frames_[t].local));
     }
@@ -165,7 +161,7 @@ void CrackSurface::validateInput(const TriangleMesh& mesh) const {
 
 void CrackSurface::setInitialStress(const TriangleMesh& input) {
     const StressSource& s = params_.stress;
-    const int nT = int(tris_.size());
+    const int nT = int(mesh_.triangles.size());
     if (s.type == StressSource::Type::isotropic) {
         for (int t = 0; t < nT; ++t) sigma_[t] = pack(s.magnitude * Mat2::Identity());
     } else if (s.type == StressSource::Type::directional) {
@@ -189,7 +185,7 @@ void CrackSurface::setInitialStress(const TriangleMesh& input) {
                 xi = symmTensorAt(tri->second, t);
             } else {
                 xi.setZero();
-                for (int c : tris_[t]) xi += symmTensorAt(pnt->second, c) / 3.0;
+                for (int c : mesh_.triangles[t]) xi += symmTensorAt(pnt->second, c) / 3.0;
             }
             if (!xi.allFinite())
                 throw CrackInputError("stress field '" + s.fieldName + "' is not finite at " +
@@ -200,7 +196,7 @@ void CrackSurface::setInitialStress(const TriangleMesh& input) {
 }
 
 void CrackSurface::updateElement(int t) {
-    const std::array<Vec3, 3> p{points_[tris_[t][0]], points_[tris_[t][1]], points_[tris_[t][2]]};
+    const std::array<Vec3, 3> p{mesh_.points[mesh_.triangles[t][0]], mesh_.points[mesh_.triangles[t][1]], mesh_.points[mesh_.triangles[t][2]]};
     frames_[t] = makeFrame(p);
     ops_[t] = makeOperator(p, frames_[t], kappaMax_);
     RelaxElement& e = relaxElements_[t];
@@ -225,11 +221,11 @@ void CrackSurface::run() {
     const bool physicalUnits = params_.tensileStrength > 0.0;
     for (int i = 0; i < params_.iterations; ++i) {
         const int splitsBefore = stats_.splits;
-        const std::size_t pointsBefore = points_.size(), trianglesBefore = tris_.size();
+        const std::size_t pointsBefore = mesh_.points.size(), trianglesBefore = mesh_.triangles.size();
         const std::vector<Vec3> stressBefore = sigma_;
         iterate();
         if (physicalUnits && stats_.splits == splitsBefore) break;
-        if (stats_.splits == splitsBefore && points_.size() == pointsBefore && tris_.size() == trianglesBefore &&
+        if (stats_.splits == splitsBefore && mesh_.points.size() == pointsBefore && mesh_.triangles.size() == trianglesBefore &&
             sigma_ == stressBefore)
             break;
     }
@@ -248,9 +244,9 @@ void CrackSurface::flushArrestedTips() {
 std::priority_queue<CrackSurface::QueueEntry> CrackSurface::candidateQueue(const std::vector<Mat3>& zeta) {
     std::priority_queue<QueueEntry> queue;
     int candidates = 0;
-    for (int v = 0; v < int(points_.size()); ++v) {
+    for (int v = 0; v < int(mesh_.points.size()); ++v) {
         // A node fails only with at least two incident triangles.
-        if (vertexTris_[v].size() < 2) continue;
+        if (mesh_.pointTriangles[v].size() < 2) continue;
         const double bound = largestEigenBound(zeta[v]);
         if (bound <= toughness_[v]) continue;
         queue.push({priority(v, bound, toughness_[v]), v, version_[v], queueRank(v)});
@@ -269,8 +265,8 @@ void CrackSurface::iterate() {
     std::vector<Mat3>& zeta = zetaScratch_;
     computeAllSeparation(zeta);
     std::priority_queue<QueueEntry> queue = candidateQueue(zeta);
-    std::vector<char> exact(points_.size(), 0);
-    std::vector<char> gaveUp(points_.size(), 0);
+    std::vector<char> exact(mesh_.points.size(), 0);
+    std::vector<char> gaveUp(mesh_.points.size(), 0);
     std::vector<int> touched;
     int splits = 0;
     while (splits < params_.splitsPerIteration && !queue.empty()) {
@@ -299,16 +295,16 @@ void CrackSurface::iterate() {
         // refined the mesh), with the new topology and tip boosts.
         std::sort(touched.begin(), touched.end());
         touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-        gaveUp.resize(points_.size(), 0);
-        exact.resize(points_.size(), 0);
-        version_.resize(points_.size(), 0);
+        gaveUp.resize(mesh_.points.size(), 0);
+        exact.resize(mesh_.points.size(), 0);
+        version_.resize(mesh_.points.size(), 0);
         std::vector<int> arrested;  // tips that no longer fail: their crack's shadow falls now
         auto reevaluate = [&](const std::vector<int>& nodes) {
             for (int w : nodes) {
                 ++version_[w];
                 gaveUp[w] = 0;
                 exact[w] = 1;
-                if (vertexTris_[w].size() < 2) continue;
+                if (mesh_.pointTriangles[w].size() < 2) continue;
                 const Mat3 z = separationTensor(w);
                 const PrincipalValue p = largestEigenBound(z) <= toughness_[w] ? PrincipalValue{} : largestEigen(z);
                 const double tau = threshold(w, p.direction);
@@ -334,15 +330,15 @@ void CrackSurface::iterate() {
 // ---------------------------------------------------------------------------------------
 // Crack sets
 
-CrackSet CrackSurface::crackSet() const { return registry_.crackSet(points_, origin_); }
+CrackSet CrackSurface::crackSet() const { return registry_.crackSet(mesh_.points, origin_); }
 
 int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
     if (tolerance < 0) {
         Vec3 mn = Vec3::Constant(1e300), mx = Vec3::Constant(-1e300);
-        for (const Vec3& p : points_) { mn = mn.cwiseMin(p); mx = mx.cwiseMax(p); }
+        for (const Vec3& p : mesh_.points) { mn = mn.cwiseMin(p); mx = mx.cwiseMax(p); }
         tolerance = 1e-9 * std::max((mx - mn).norm(), 1e-300);
     }
-    const std::vector<std::vector<int>> matches = matchCrackPoints(points_, cracks.points, tolerance);
+    const std::vector<std::vector<int>> matches = matchCrackPoints(mesh_.points, cracks.points, tolerance);
     std::map<int, int> idMap;  // crack id in the set -> raw id here
     auto rawId = [&](int setId) { return registry_.rawIdFor(idMap, setId); };
     int missing = 0;
@@ -352,7 +348,7 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
         if (e.a >= 0 && e.b >= 0 && e.a < int(matches.size()) && e.b < int(matches.size()))
             for (int va : matches[e.a])
                 for (int vb : matches[e.b])
-                    if (va != vb && edgeTriangleCount(va, vb) > 0) {
+                    if (va != vb && mesh_.edgeTriangleCount(va, vb) > 0) {
                         registry_.edges[EdgeKey(va, vb)] = rawId(e.crackId);
                         endpoints.insert(va);
                         endpoints.insert(vb);
@@ -365,12 +361,12 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
         if (tip.point < 0 || tip.point >= int(matches.size())) continue;
         for (int v : matches[tip.point]) {
             bool single = true;
-            for (int w : matches[tip.point]) single = single && (w == v || vertexTris_[w].empty());
-            if (!single || vertexTris_[v].empty()) continue;
+            for (int w : matches[tip.point]) single = single && (w == v || mesh_.pointTriangles[w].empty());
+            if (!single || mesh_.pointTriangles[v].empty()) continue;
             registry_.tips[v] = {tip.boost, rawId(tip.crackId)};
         }
     }
-    version_.resize(points_.size(), 0);
+    version_.resize(mesh_.points.size(), 0);
     shadowAllCrackEdges();
     return missing;
 }
@@ -381,7 +377,7 @@ int CrackSurface::openMarkedEdges(const std::set<int>& endpoints) {
     // Edges still between two triangles could not be opened.
     std::vector<EdgeKey> interior;
     for (const auto& [key, id] : registry_.edges)
-        if (edgeTriangleCount(key.a, key.b) >= 2) interior.push_back(key);
+        if (mesh_.edgeTriangleCount(key.a, key.b) >= 2) interior.push_back(key);
     std::sort(interior.begin(), interior.end());
     std::set<std::pair<int, int>> lostPairs;
     for (const EdgeKey& key : interior) {
@@ -389,7 +385,7 @@ int CrackSurface::openMarkedEdges(const std::set<int>& endpoints) {
         const int a = origin_[key.a], b = origin_[key.b];
         lostPairs.insert({std::min(a, b), std::max(a, b)});
     }
-    version_.resize(points_.size(), 0);
+    version_.resize(mesh_.points.size(), 0);
     return int(lostPairs.size());
 }
 
@@ -399,7 +395,7 @@ int CrackSurface::applyCrackEdges(const std::vector<CrackEdge>& edges) {
     std::set<int> endpoints;
     for (const CrackEdge& e : edges) {
         const bool valid = e.a >= 0 && e.b >= 0 && e.a < pointCount() && e.b < pointCount() && e.a != e.b;
-        if (!valid || edgeTriangleCount(e.a, e.b) == 0) {
+        if (!valid || mesh_.edgeTriangleCount(e.a, e.b) == 0) {
             ++missing;
             continue;
         }
@@ -417,8 +413,8 @@ int CrackSurface::applyCrackEdges(const std::vector<CrackEdge>& edges) {
 
 TriangleMesh CrackSurface::cutMesh() const {
     TriangleMesh mesh;
-    mesh.points = points_;
-    mesh.triangles = tris_;
+    mesh.points = mesh_.points;
+    mesh.triangles = mesh_.triangles;
     for (std::size_t f = 0; f < pointFieldNames_.size(); ++f) {
         Field field;
         field.kind = pointFieldKinds_[f];
@@ -427,8 +423,8 @@ TriangleMesh CrackSurface::cutMesh() const {
     }
     for (const auto& [name, source] : inputFields_.triangleData) {
         const int n = source.components();
-        Field field = makeField(source.kind, tris_.size());
-        for (std::size_t t = 0; t < tris_.size(); ++t)
+        Field field = makeField(source.kind, mesh_.triangles.size());
+        for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
             for (int k = 0; k < n; ++k) field.values[t * n + k] = source.values[std::size_t(parent_[t]) * n + k];
         mesh.triangleData[name] = std::move(field);
     }

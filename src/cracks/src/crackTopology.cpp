@@ -16,12 +16,12 @@ using namespace detail;
 
 CrackSurface::Fan CrackSurface::orderedFan(int v) const {
     Fan fan;
-    const auto& ts = vertexTris_[v];
+    const auto& ts = mesh_.pointTriangles[v];
     const int m = int(ts.size());
     if (m == 0) return fan;
     std::vector<int> a(m), b(m);
     for (int i = 0; i < m; ++i) {
-        const Triangle& tri = tris_[ts[i]];
+        const Triangle& tri = mesh_.triangles[ts[i]];
         const int c = cornerOf(tri, v);
         a[i] = tri[(c + 1) % 3];
         b[i] = tri[(c + 2) % 3];
@@ -67,22 +67,16 @@ Vec3 CrackSurface::vertexNormal(const Fan& fan) const {
     return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::UnitZ();
 }
 
-int CrackSurface::edgeTriangleCount(int a, int b) const {
-    int count = 0;
-    for (int t : vertexTris_[a]) count += cornerOf(tris_[t], b) >= 0;
-    return count;
-}
-
 CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir,
                                         double sideSign) const {
-    const Vec3& P = points_[v];
+    const Vec3& P = mesh_.points[v];
     const int m = int(fan.tris.size());
     const int ringSize = int(fan.ring.size());
     double longest = 0.0;
     std::vector<double> s(ringSize);
     for (int j = 0; j < ringSize; ++j) {
-        s[j] = planeNormal.dot(points_[fan.ring[j]] - P);
-        longest = std::max(longest, (points_[fan.ring[j]] - P).norm());
+        s[j] = planeNormal.dot(mesh_.points[fan.ring[j]] - P);
+        longest = std::max(longest, (mesh_.points[fan.ring[j]] - P).norm());
     }
     const double eps = 1e-12 * longest;
 
@@ -93,7 +87,7 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
     double bestLambda = 0.0;
     for (int j = 0; j < ringSize; ++j) {
         if (std::abs(s[j]) > eps) continue;
-        const Vec3 d = points_[fan.ring[j]] - P;
+        const Vec3 d = mesh_.points[fan.ring[j]] - P;
         const double score = sideSign * crackDir.dot(d) / d.norm();
         if (score > bestScore) { bestScore = score; bestVertex = j; bestEdge = -1; }
     }
@@ -101,7 +95,7 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
         const int ja = k, jb = fan.closed ? (k + 1) % m : k + 1;
         if (!((s[ja] > eps && s[jb] < -eps) || (s[ja] < -eps && s[jb] > eps))) continue;
         const double lambda = s[ja] / (s[ja] - s[jb]);
-        const Vec3 q = points_[fan.ring[ja]] + lambda * (points_[fan.ring[jb]] - points_[fan.ring[ja]]);
+        const Vec3 q = mesh_.points[fan.ring[ja]] + lambda * (mesh_.points[fan.ring[jb]] - mesh_.points[fan.ring[ja]]);
         const Vec3 d = q - P;
         if (!(d.norm() > 0)) continue;
         const double score = sideSign * crackDir.dot(d) / d.norm();
@@ -122,10 +116,10 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
 
     const int ja = bestEdge, jb = fan.closed ? (bestEdge + 1) % m : bestEdge + 1;
     const int a = fan.ring[ja], b = fan.ring[jb];
-    const Vec3 q = points_[a] + bestLambda * (points_[b] - points_[a]);
-    const double thetaA = angleBetween(q - P, points_[a] - P), thetaB = angleBetween(q - P, points_[b] - P);
+    const Vec3 q = mesh_.points[a] + bestLambda * (mesh_.points[b] - mesh_.points[a]);
+    const double thetaA = angleBetween(q - P, mesh_.points[a] - P), thetaB = angleBetween(q - P, mesh_.points[b] - P);
     // A crossing on a boundary link edge ends at the nearer corner (the crack joins there).
-    if (edgeTriangleCount(a, b) < 2) return endAt(thetaA <= thetaB ? ja : jb);
+    if (mesh_.edgeTriangleCount(a, b) < 2) return endAt(thetaA <= thetaB ? ja : jb);
     const double tolA = boundarySpoke(ja) ? params_.boundarySnapAngleDeg : params_.snapAngleDeg;
     const double tolB = boundarySpoke(jb) ? params_.boundarySnapAngleDeg : params_.snapAngleDeg;
     const bool snapA = thetaA < tolA || bestLambda < 0.02, snapB = thetaB < tolB || bestLambda > 0.98;
@@ -140,12 +134,10 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
 }
 
 int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {
-    const int q = int(points_.size());
-    points_.push_back((1.0 - lambda) * points_[a] + lambda * points_[b]);
+    const int q = mesh_.addPoint((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
     origin_.push_back(q);
-    const double variation = drawVariation((1.0 - lambda) * points_[a] + lambda * points_[b]);
+    const double variation = drawVariation((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
     version_.push_back(0);
-    vertexTris_.emplace_back();
     for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
         std::vector<double>& values = pointFieldValues_[f];
         const int n = componentCount(pointFieldKinds_[f]);
@@ -153,22 +145,14 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
             values.push_back((1.0 - lambda) * values[std::size_t(a) * n + k] + lambda * values[std::size_t(b) * n + k]);
     }
 
-    std::vector<int> onEdge;
-    for (int t : vertexTris_[a])
-        if (cornerOf(tris_[t], b) >= 0) onEdge.push_back(t);
-    for (int t : onEdge) {
-        const Triangle tri = tris_[t];
-        int k = 0;
-        while (!((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))) ++k;
-        const int e0 = tri[k], e1 = tri[(k + 1) % 3], o = tri[(k + 2) % 3];
+    // The mesh splits first; each parent's frame and stresses are still its own until its
+    // children are updated below.
+    for (const auto& [t, t2] : mesh_.splitEdge(a, b, q)) {
         const ElementFrame parentFrame = frames_[t];
         const Mat2 parentStress = stress(t);
         const bool shadows = shadowCell_ > 0.0;
         const Mat2 parentUnshadowed = shadows ? unpack(unshadowed_[t]) : Mat2::Zero();
         const Mat2 parentDirections = shadows ? shadowDirections_[t] : Mat2::Zero();
-        const int t2 = int(tris_.size());
-        tris_[t] = {e0, q, o};
-        tris_.push_back({q, e1, o});
         parent_.push_back(parent_[t]);
         frames_.emplace_back();
         ops_.emplace_back();
@@ -189,24 +173,21 @@ int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& to
                 addToShadowGrid(child);
             }
         }
-        std::replace(vertexTris_[e1].begin(), vertexTris_[e1].end(), t, t2);
-        vertexTris_[o].push_back(t2);
-        vertexTris_[q].push_back(t);
-        vertexTris_[q].push_back(t2);
-        touched.insert(touched.end(), {e0, e1, o, q});
+        // t = (e0, q, o), t2 = (q, e1, o)
+        touched.insert(touched.end(), {mesh_.triangles[t][0], mesh_.triangles[t2][1], mesh_.triangles[t][2], q});
     }
     setResponse(q, variation);
     return q;
 }
 
 std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) {
-    const std::vector<int> ts = vertexTris_[v];
+    const std::vector<int> ts = mesh_.pointTriangles[v];
     const int m = int(ts.size());
     touched.push_back(v);
     if (m < 2) return {v};
     std::vector<std::array<int, 2>> others(m);
     for (int i = 0; i < m; ++i) {
-        const Triangle& tri = tris_[ts[i]];
+        const Triangle& tri = mesh_.triangles[ts[i]];
         const int c = cornerOf(tri, v);
         others[i] = {tri[(c + 1) % 3], tri[(c + 2) % 3]};
     }
@@ -230,15 +211,11 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
     });
 
     std::vector<int> copies{v};
-    std::vector<int> keep;
-    for (int i : groups[0]) keep.push_back(ts[i]);
     for (std::size_t g = 1; g < groups.size(); ++g) {
-        const int nv = int(points_.size());
-        points_.push_back(points_[v]);
+        const int nv = mesh_.addPoint(mesh_.points[v]);
         origin_.push_back(origin_[v]);
         copyResponse(v);
         version_.push_back(0);
-        vertexTris_.emplace_back();
         for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
             std::vector<double>& values = pointFieldValues_[f];
             const int n = componentCount(pointFieldKinds_[f]);
@@ -246,8 +223,7 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
         }
         for (int i : groups[g]) {
             const int t = ts[i];
-            tris_[t][cornerOf(tris_[t], v)] = nv;
-            vertexTris_[nv].push_back(t);
+            mesh_.moveCorner(t, v, nv);
             for (int w : others[i]) {
                 auto it = registry_.edges.find(EdgeKey(v, w));
                 if (it != registry_.edges.end()) registry_.edges[EdgeKey(nv, w)] = it->second;
@@ -256,12 +232,11 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
         copies.push_back(nv);
         touched.push_back(nv);
     }
-    vertexTris_[v] = keep;
     // Crack edges (v, w) whose triangles all moved to copies no longer exist.
     for (int i = 0; i < m; ++i)
         for (int w : others[i]) {
             auto it = registry_.edges.find(EdgeKey(v, w));
-            if (it != registry_.edges.end() && edgeTriangleCount(v, w) == 0) registry_.edges.erase(it);
+            if (it != registry_.edges.end() && mesh_.edgeTriangleCount(v, w) == 0) registry_.edges.erase(it);
         }
     registry_.tips.erase(v);
     return copies;
@@ -271,8 +246,8 @@ int CrackSurface::findOrNewCrackId(int v) {
     auto tip = registry_.tips.find(v);
     if (tip != registry_.tips.end()) return registry_.root(tip->second.crackId);
     int id = -1;
-    for (int t : vertexTris_[v]) {
-        const Triangle& tri = tris_[t];
+    for (int t : mesh_.pointTriangles[v]) {
+        const Triangle& tri = mesh_.triangles[t];
         for (int w : tri) {
             if (w == v) continue;
             auto it = registry_.edges.find(EdgeKey(v, w));
@@ -306,16 +281,16 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
         // A crack that reaches another crack (or that crack's tip) joins it.
         auto tip = registry_.tips.find(w);
         if (tip != registry_.tips.end()) registry_.merge(crackId, tip->second.crackId);
-        for (int t : vertexTris_[w])
-            for (int x : tris_[t]) {
+        for (int t : mesh_.pointTriangles[w])
+            for (int x : mesh_.triangles[t]) {
                 auto it = registry_.edges.find(EdgeKey(w, x));
                 if (it != registry_.edges.end()) registry_.merge(crackId, it->second);
             }
         registry_.edges[EdgeKey(v, w)] = crackId;
         ends.push_back(w);
     }
-    for (int t : vertexTris_[v])
-        for (int x : tris_[t]) touched.push_back(x);
+    for (int t : mesh_.pointTriangles[v])
+        for (int x : mesh_.triangles[t]) touched.push_back(x);
 
     const std::vector<int> copies = separateVertex(v, touched);
     for (int w : ends) {
@@ -335,7 +310,7 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
     for (int w : ends)
         for (int c : copies) {
             auto it = registry_.edges.find(EdgeKey(c, w));
-            if (it != registry_.edges.end() && edgeTriangleCount(c, w) >= 2) registry_.edges.erase(it);
+            if (it != registry_.edges.end() && mesh_.edgeTriangleCount(c, w) >= 2) registry_.edges.erase(it);
         }
     if (opened && params_.stressShadow > 0.0) {
         for (int w : ends) pendingShadows_.push_back({w, v, w});

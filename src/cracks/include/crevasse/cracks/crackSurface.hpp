@@ -44,6 +44,7 @@
 #include "crevasse/cracks/crackRegistry.hpp"
 #include "crevasse/cracks/element.hpp"
 #include "crevasse/cracks/parameters.hpp"
+#include "crevasse/surface/editableMesh.hpp"
 #include "crevasse/surface/mesh.hpp"
 #include "crevasse/surface/pointGrid.hpp"
 #include "crevasse/surface/random.hpp"
@@ -97,10 +98,10 @@ public:
     int applyCrackEdges(const std::vector<CrackEdge>& edges);
 
     // Inspection (tests, output).
-    int pointCount() const { return int(points_.size()); }
-    int triangleCount() const { return int(tris_.size()); }
-    const std::vector<Vec3>& points() const { return points_; }
-    const std::vector<Triangle>& triangles() const { return tris_; }
+    int pointCount() const { return int(mesh_.points.size()); }
+    int triangleCount() const { return int(mesh_.triangles.size()); }
+    const std::vector<Vec3>& points() const { return mesh_.points; }
+    const std::vector<Triangle>& triangles() const { return mesh_.triangles; }
     const std::vector<int>& pointOrigin() const { return origin_; }  // first copy of each point
     Mat2 stress(int t) const;                         // in the element frame
     Mat3 worldStress(int t) const;                    // E sigma E^T
@@ -196,12 +197,12 @@ private:
     Cut findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir, double sideSign) const;
     int insertOnEdge(int a, int b, double lambda, std::vector<int>& touched);
     std::vector<int> separateVertex(int v, std::vector<int>& touched);
-    int edgeTriangleCount(int a, int b) const;
     int findOrNewCrackId(int v);
     int openMarkedEdges(const std::set<int>& endpoints);  // separate; returns edges left interior
 
     CrackParameters params_;
-    std::vector<Vec3> points_;
+    // The mesh being cut: the shared EditableMesh of src/surface (all triangles alive).
+    EditableMesh mesh_;
     std::vector<int> origin_;
     std::vector<double> toughness_;
     std::vector<double> spacing_;  // h_i [m], carried to copies
@@ -228,12 +229,10 @@ private:
     int shadowBin(int t, const Vec3& normal) const;
     std::vector<Mat2> shadowDirections_;  // sum of weight n n^T (frame) of the crack edges near it
     void applyShadow(int t);
-    std::vector<Triangle> tris_;
     std::vector<int> parent_;  // input triangle each triangle descends from
     std::vector<ElementFrame> frames_;
     std::vector<ElementOperator> ops_;
     std::vector<Vec3> sigma_;  // xx xy yy in the element frame
-    std::vector<std::vector<int>> vertexTris_;
     CrackRegistry registry_;  // crack edges, tips and crack ids
     // Input point fields, carried to new vertices (interpolated) and copies.
     std::vector<std::string> pointFieldNames_;

@@ -2,6 +2,7 @@
 // on plain data so each can be tested on its own. retileSurface() chains them.
 #pragma once
 
+#include "crevasse/surface/editableMesh.hpp"
 #include "crevasse/surface/mesh.hpp"
 #include "crevasse/surface/random.hpp"
 #include "crevasse/surface/topology.hpp"
@@ -136,23 +137,8 @@ struct PointLocation {
 // `tolerance` (barycentric), else inside.
 PointLocation locate(const SurfaceGeometry& g, const SurfacePoint& p, double tolerance);
 
-// A mesh that changes locally: triangles are removed (marked dead) and added.
-struct EditableMesh {
-    std::vector<Vec3> points;
-    std::vector<Triangle> triangles;
-    std::vector<char> alive;
-    std::vector<std::vector<int>> pointTriangles;   // alive triangles at each point
-
-    EditableMesh() = default;
-    explicit EditableMesh(const TriangleMesh& mesh);
-    int addPoint(const Vec3& p);
-    int addTriangle(const Triangle& t);
-    void removeTriangle(int t);
-    bool hasEdge(int a, int b) const;
-    bool hasTriangleOn(int a, int b, int c) const;   // any orientation
-    // Alive triangles over used points, renumbered in increasing index order.
-    TriangleMesh compact(std::vector<int>* newIndexOfPoint = nullptr) const;
-};
+// The mesh the steps edit is the shared EditableMesh of src/surface (editableMesh.hpp).
+using crevasse::EditableMesh;
 
 struct Insertion {
     EditableMesh mesh;                // old vertices keep their numbers, new ones follow
