@@ -1,13 +1,13 @@
 // Step 2: repulsion (thesis eqs. 3.23, 3.24). Neighbours are found in 3D, unfolded
 // into the plane of the point's triangle, and moves walk across the surface.
 #include "crevasse/retile/steps.hpp"
+#include "crevasse/surface/pointGrid.hpp"
 
 #include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <algorithm>
 
 namespace crevasse::retile {
@@ -23,25 +23,19 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 // Push from the nearest boundary edge closer than r/2: (r - 2 delta) along the edge
 // triangle's inward direction, delta the distance to the edge (its mirror image's force).
-template <class Walls, class KeyOf>
-Vec3 wallForce(const SurfaceGeometry& g, const Walls& walls, const KeyOf& keyOf, const Eigen::Vector3i& cell,
-               const SurfacePoint& p, double radius) {
+// walls: the boundary edges on a grid of cell size r (the nearest edge is the least
+// (distance, edge number), whatever order the cells are visited in).
+Vec3 wallForce(const SurfaceGeometry& g, const PointGrid& walls, const SurfacePoint& p, double radius) {
     int nearest = -1;
     double best = 0.5 * radius;
-    for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) {
-                auto it = walls.find(keyOf(cell + Eigen::Vector3i(dx, dy, dz)));
-                if (it == walls.end()) continue;
-                for (int e : it->second) {
-                    const double d = distanceToSegment(p.position, g.mesh->points[g.edges.edges[e].a],
-                                                       g.mesh->points[g.edges.edges[e].b]);
-                    if (d < best || (d == best && nearest >= 0 && e < nearest)) {
-                        best = d;
-                        nearest = e;
-                    }
-                }
-            }
+    walls.forEachNear(p.position, [&](int e) {
+        const double d = distanceToSegment(p.position, g.mesh->points[g.edges.edges[e].a],
+                                           g.mesh->points[g.edges.edges[e].b]);
+        if (d < best || (d == best && nearest >= 0 && e < nearest)) {
+            best = d;
+            nearest = e;
+        }
+    });
     if (nearest < 0) return Vec3::Zero();
     const int t = g.edges.edgeTriangles[nearest][0];
     const Triangle& tri = g.mesh->triangles[t];
@@ -158,29 +152,14 @@ SurfacePoint walkOnSurface(const SurfaceGeometry& g, const SurfacePoint& p, cons
 
 namespace {
 
-// Uniform grid of cubic cells: integer cell of a point and a 64-bit key of a cell.
-struct CellGrid {
-    double size;
-    Eigen::Vector3i cellOf(const Vec3& p) const {
-        return Eigen::Vector3i(int(std::floor(p.x() / size)), int(std::floor(p.y() / size)), int(std::floor(p.z() / size)));
-    }
-    static std::int64_t keyOf(const Eigen::Vector3i& c) {
-        return (std::int64_t(c.x() & 0x1fffff) << 42) | (std::int64_t(c.y() & 0x1fffff) << 21) |
-               std::int64_t(c.z() & 0x1fffff);
-    }
-};
-
 // Boundary edges listed in every grid cell their bounding box touches.
-std::unordered_map<std::int64_t, std::vector<int>> boundaryEdgeGrid(const SurfaceGeometry& g, const CellGrid& grid) {
-    std::unordered_map<std::int64_t, std::vector<int>> walls;
+PointGrid boundaryEdgeGrid(const SurfaceGeometry& g, double cellSize) {
+    PointGrid walls(cellSize);
     for (std::size_t e = 0; e < g.edges.edges.size(); ++e) {
         if (!g.edges.isBoundary(int(e))) continue;
         const Vec3& a = g.mesh->points[g.edges.edges[e].a];
         const Vec3& b = g.mesh->points[g.edges.edges[e].b];
-        const Eigen::Vector3i lo = grid.cellOf(a.cwiseMin(b)), hi = grid.cellOf(a.cwiseMax(b));
-        for (int x = lo.x(); x <= hi.x(); ++x)
-            for (int y = lo.y(); y <= hi.y(); ++y)
-                for (int z = lo.z(); z <= hi.z(); ++z) walls[CellGrid::keyOf(Eigen::Vector3i(x, y, z))].push_back(int(e));
+        walls.insertInBox(a.cwiseMin(b), a.cwiseMax(b), int(e));
     }
     return walls;
 }
@@ -188,18 +167,8 @@ std::unordered_map<std::int64_t, std::vector<int>> boundaryEdgeGrid(const Surfac
 // For every movable point, the points closer than `reach` (compressed rows, index order).
 void neighbourLists(const std::vector<SurfacePoint>& points, const std::vector<char>& movable, double reach,
                     std::vector<int>& rowStart, std::vector<int>& neighbours) {
-    const CellGrid grid{reach};
-    std::vector<std::pair<std::int64_t, int>> byCell(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) byCell[i] = {CellGrid::keyOf(grid.cellOf(points[i].position)), int(i)};
-    std::sort(byCell.begin(), byCell.end());
-    std::unordered_map<std::int64_t, std::pair<int, int>> cells;
-    cells.reserve(2 * points.size());
-    for (int i = 0; i < int(byCell.size());) {
-        int j = i;
-        while (j < int(byCell.size()) && byCell[j].first == byCell[i].first) ++j;
-        cells[byCell[i].first] = {i, j};
-        i = j;
-    }
+    PointGrid grid(reach);
+    for (std::size_t i = 0; i < points.size(); ++i) grid.insert(points[i].position, int(i));
     const double reach2 = reach * reach;
     rowStart.assign(points.size() + 1, 0);
     neighbours.clear();
@@ -207,19 +176,10 @@ void neighbourLists(const std::vector<SurfacePoint>& points, const std::vector<c
     for (std::size_t i = 0; i < points.size(); ++i) {
         rowStart[i] = int(neighbours.size());
         if (!movable[i]) continue;
-        const Eigen::Vector3i c = grid.cellOf(points[i].position);
         row.clear();
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = cells.find(CellGrid::keyOf(c + Eigen::Vector3i(dx, dy, dz)));
-                    if (it == cells.end()) continue;
-                    for (int slot = it->second.first; slot < it->second.second; ++slot) {
-                        const int j = byCell[slot].second;
-                        if (j != int(i) && (points[j].position - points[i].position).squaredNorm() < reach2)
-                            row.push_back(j);
-                    }
-                }
+        grid.forEachNear(points[i].position, [&](int j) {
+            if (j != int(i) && (points[j].position - points[i].position).squaredNorm() < reach2) row.push_back(j);
+        });
         std::sort(row.begin(), row.end());
         neighbours.insert(neighbours.end(), row.begin(), row.end());
     }
@@ -233,8 +193,7 @@ void repel(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const st
     if (steps <= 0) return;
     // Boundary edges repel like a mirror image of the point (a wall at the boundary), so
     // free points keep clear of it instead of piling up on it.
-    const CellGrid wallGrid{radius};
-    const auto walls = boundaryEdgeGrid(g, wallGrid);
+    const PointGrid walls = boundaryEdgeGrid(g, radius);
     // Verlet lists: neighbours within radius + skin, rebuilt once some point may have
     // moved skin/2 since; until then every pair closer than radius is in the lists.
     const double skin = 0.4 * radius;
@@ -262,7 +221,7 @@ void repel(const SurfaceGeometry& g, std::vector<SurfacePoint>& points, const st
                 if (d >= radius || d <= 0) continue;
                 force += (radius - d) * away / d;
             }
-            if (!walls.empty()) force += wallForce(g, walls, CellGrid::keyOf, wallGrid.cellOf(p.position), p, radius);
+            if (!walls.empty()) force += wallForce(g, walls, p, radius);
             moves[i] = damping * force;
         }
         double moved2 = 0;

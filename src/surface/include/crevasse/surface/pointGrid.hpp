@@ -1,5 +1,6 @@
 // A uniform grid of cubic cells holding items (point or element numbers) by position: the
-// neighbour searches of welding, re-tiling, crack matching and the crack stress shadow.
+// neighbour searches of re-tiling (repulsion, boundary walls), crack matching and the crack
+// stress shadow.
 //
 // Only the cells that hold items are stored (a hash map from the cell's integer
 // coordinates). Queries visit the cells of a box in x, then y, then z order and, in each
@@ -29,6 +30,14 @@ public:
                 (long long)std::floor(p.z() / cellSize_)};
     }
     void insert(const Vec3& p, int item) { cells_[cellOf(p)].push_back(item); }
+    // An item with an extent (an edge, a triangle): listed in every cell its box [lo, hi] meets.
+    void insertInBox(const Vec3& lo, const Vec3& hi, int item) {
+        const Cell a = cellOf(lo), b = cellOf(hi);
+        for (long long i = a[0]; i <= b[0]; ++i)
+            for (long long j = a[1]; j <= b[1]; ++j)
+                for (long long k = a[2]; k <= b[2]; ++k) cells_[{i, j, k}].push_back(item);
+    }
+    bool empty() const { return cells_.empty(); }
     void clear() { cells_.clear(); }
 
     // The items of one cell (empty if none).
