@@ -262,60 +262,23 @@ Mat3 CrackSurface::separationTensor(int v) const {
     return zeta;
 }
 
-namespace {
-
-// Symmetric accumulation of m(x) = x x^T / |x| (xx xy xz yy yz zz).
-inline void addOuterOverNorm(double* m, const Vec3& x) {
-    const double n2 = x.squaredNorm();
-    if (n2 == 0.0) return;
-    const double inv = 1.0 / std::sqrt(n2);
-    m[0] += x(0) * x(0) * inv;
-    m[1] += x(0) * x(1) * inv;
-    m[2] += x(0) * x(2) * inv;
-    m[3] += x(1) * x(1) * inv;
-    m[4] += x(1) * x(2) * inv;
-    m[5] += x(2) * x(2) * inv;
-}
-
-inline Mat3 symmetric(const double* m) {
-    Mat3 r;
-    r << m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5];
-    return r;
-}
-
-// Per-node sums of eq 2.29 in 18 doubles: sum f+ (3), sum f- (3), sum m(f+) (6), sum m(f-) (6).
-inline Mat3 separationFromSums(const double* s) {
-    double ms[6] = {0, 0, 0, 0, 0, 0}, mc[6] = {0, 0, 0, 0, 0, 0};
-    addOuterOverNorm(ms, Vec3(s[0], s[1], s[2]));
-    addOuterOverNorm(mc, Vec3(s[3], s[4], s[5]));
-    return 0.5 * (symmetric(s + 6) - symmetric(ms) + symmetric(mc) - symmetric(s + 12));
-}
-
-}  // namespace
-
+// zeta at every node (eq. 2.29 with the forces of 3.8), the same SeparationSums and
+// cornerForce as rawSeparation, here accumulated triangle by triangle.
 void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
     const int nP = int(mesh_.points.size());
-    std::vector<double>& sums = sumsScratch_;
-    sums.assign(18 * std::size_t(nP), 0.0);
+    std::vector<SeparationSums>& sums = sumsScratch_;
+    sums.assign(std::size_t(nP), SeparationSums{});
     for (int t = 0; t < int(mesh_.triangles.size()); ++t) {
         const StressParts parts = splitStress(stress(t));
         const bool hasTension = parts.tensile.squaredNorm() > 0.0, hasCompression = parts.compressive.squaredNorm() > 0.0;
         for (int c = 0; c < 3; ++c) {
-            double* s = sums.data() + 18 * std::size_t(mesh_.triangles[t][c]);
-            if (hasTension) {
-                const Vec3 f = cornerForce(ops_[t], parts.tensile, c);
-                for (int k = 0; k < 3; ++k) s[k] += f(k);
-                addOuterOverNorm(s + 6, f);
-            }
-            if (hasCompression) {
-                const Vec3 f = cornerForce(ops_[t], parts.compressive, c);
-                for (int k = 0; k < 3; ++k) s[3 + k] += f(k);
-                addOuterOverNorm(s + 12, f);
-            }
+            SeparationSums& s = sums[std::size_t(mesh_.triangles[t][c])];
+            if (hasTension) s.addTensile(cornerForce(ops_[t], parts.tensile, c));
+            if (hasCompression) s.addCompressive(cornerForce(ops_[t], parts.compressive, c));
         }
     }
     zeta.resize(nP);
-    for (int v = 0; v < nP; ++v) zeta[v] = separationFromSums(sums.data() + 18 * std::size_t(v));
+    for (int v = 0; v < nP; ++v) zeta[v] = sums[std::size_t(v)].tensor();
     for (const auto& [v, tip] : registry_.tips) zeta[v] += tip.boost;
 }
 
@@ -333,7 +296,11 @@ int CrackSurface::countFailingNodes() const {
 
 namespace {
 
-// Forces of one element with stress (sxx, sxy, syy) on its corners (3.8), added to force.
+// Forces of one element with stress (sxx, sxy, syy) on its corners (3.8), added to force:
+// cornerForce's f = -A D sigma grad b_c on the flat copy of the operators (ag = -A grad b),
+// for the relaxation's hot loop (the 100k-triangle bench frame). The two differ only in the
+// order of rounding; changing either would change every result in the last bits.
+// Test CrackGrowth.RelaxationStepUsesTheElementForcesOfEq38 holds them together.
 template <class Element>
 inline void addElementForces(const Element& e, const int* tri, double sxx, double sxy, double syy,
                              double* __restrict force) {

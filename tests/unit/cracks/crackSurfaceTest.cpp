@@ -157,6 +157,39 @@ TEST(CrackGrowth, SplitsKeepTheWorldStressOfTheParent) {
     for (int t = 0; t < cs.triangleCount(); ++t) EXPECT_NEAR((cs.worldStress(t) - expected).norm(), 0.0, 1e-12);
 }
 
+// The relaxation's hot loop codes eq. 3.8 a second time, on flat arrays (crackStress.cpp);
+// here one step (3.14, 3.15) is computed again from cornerForce, the reference form:
+// d_n = dt sum_t f_t,n, d eps_t = sym(sum_i grad b_i (D^T d_i)^T). An irregular grid under
+// a directional stress (its boundary nodes carry net forces). A flat kernel without the
+// area factor or with D where D^T belongs is off by far more than the 1e-12 allowed.
+TEST(CrackGrowth, RelaxationStepUsesTheElementForcesOfEq38) {
+    CrackParameters p = directionalX(1);
+    p.stress.direction = Vec3(1, 0.5, 0).normalized();
+    const TriangleMesh input = irregularSquare(7);
+    CrackSurface cs(input, p);
+    const int nT = cs.triangleCount();
+    std::vector<Vec3> force(static_cast<std::size_t>(cs.pointCount()), Vec3::Zero());
+    std::vector<Mat2> before(static_cast<std::size_t>(nT));
+    for (int t = 0; t < nT; ++t) {
+        before[t] = cs.stress(t);
+        for (int c = 0; c < 3; ++c) force[cs.triangles()[t][c]] += cornerForce(cs.elementOperator(t), before[t], c);
+    }
+    cs.relax(1);
+    double largestChange = 0.0;
+    for (int t = 0; t < nT; ++t) {
+        const ElementOperator& op = cs.elementOperator(t);
+        Mat2 strain = Mat2::Zero();
+        for (int c = 0; c < 3; ++c) {
+            const Vec2 d = op.toWorld.transpose() * (p.relaxationRate * force[cs.triangles()[t][c]]);
+            strain += op.gradients.row(c).transpose() * d.transpose();
+        }
+        const Mat2 expected = before[t] + 0.5 * (strain + strain.transpose());
+        largestChange = std::max(largestChange, (expected - before[t]).norm());
+        EXPECT_NEAR((cs.stress(t) - expected).norm(), 0.0, 1e-12 * (1.0 + before[t].norm())) << "triangle " << t;
+    }
+    EXPECT_GT(largestChange, 1e-6);  // the step does change the boundary elements
+}
+
 // A sliver next to the free boundary: the relaxation would blow its stress up (its
 // gradients are ~1e4 / spacing); the clamp keeps it bounded, and the run fails about as
 // many nodes as the same mesh without the sliver.

@@ -250,7 +250,7 @@ private:
     std::vector<RelaxElement> relaxElements_;
     std::vector<double> forceScratch_, nextForceScratch_;
     mutable std::vector<Mat3> zetaScratch_;
-    mutable std::vector<double> sumsScratch_;  // 18 per node: sum f+, sum f-, sum m(f+), sum m(f-)
+    mutable std::vector<SeparationSums> sumsScratch_;  // per node
     double kappaMax_ = 0.0;
     std::mt19937_64 rng_;
     CrackStatistics stats_;

@@ -81,11 +81,17 @@ struct SeparationSums {
     Mat3 tensileOuter = Mat3::Zero();
     Mat3 compressiveOuter = Mat3::Zero();
 
+    void addTensile(const Vec3& force) {
+        tensileSum += force;
+        tensileOuter += outerOverNorm(force);
+    }
+    void addCompressive(const Vec3& force) {
+        compressiveSum += force;
+        compressiveOuter += outerOverNorm(force);
+    }
     void add(const Vec3& tensileForce, const Vec3& compressiveForce) {
-        tensileSum += tensileForce;
-        compressiveSum += compressiveForce;
-        tensileOuter += outerOverNorm(tensileForce);
-        compressiveOuter += outerOverNorm(compressiveForce);
+        addTensile(tensileForce);
+        addCompressive(compressiveForce);
     }
     Mat3 tensor() const {
         return 0.5 * (-outerOverNorm(tensileSum) + tensileOuter + outerOverNorm(compressiveSum) - compressiveOuter);
