@@ -148,13 +148,12 @@ VertexWeights vertexWeights(const SurfaceGeometry& g) {
     return w;
 }
 
-// New vertices carry the input's point data (interpolated on their triangle) and the new
-// triangles the input's triangle data (nearest input triangle, or second order, below).
-void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
-                    const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex,
-                    const std::vector<int>& sourceTriangle, bool interpolate, TriangleMesh& out) {
+// New vertices carry the input's point data: an old vertex its own value, an inserted
+// point the barycentric interpolation on its input triangle.
+void transferPointData(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
+                       const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex, TriangleMesh& out) {
     const TriangleMesh& in = *g.mesh;
-    if (!in.pointData.empty()) {
+    {
         // Source of each output vertex: an old vertex kept, or an inserted point.
         std::vector<int> oldVertex(out.points.size(), -1), point(out.points.size(), -1);
         for (std::size_t v = 0; v < in.points.size(); ++v)
@@ -182,7 +181,14 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
             out.pointData[name] = std::move(f);
         }
     }
-    if (!in.triangleData.empty()) {
+}
+
+// The new triangles carry the input's triangle data (nearest input triangle, or second
+// order, below).
+void transferTriangleData(const SurfaceGeometry& g, const std::vector<int>& newIndex,
+                          const std::vector<int>& sourceTriangle, bool interpolate, TriangleMesh& out) {
+    const TriangleMesh& in = *g.mesh;
+    {
         // Triangle data (cell values, e.g. the sampled stress): by default the value of the
         // input triangle nearest each new triangle's centre (first order: a linear field's
         // value at the input centroid, O(h) off); with interpolate, second order:
@@ -236,6 +242,13 @@ void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& s
             out.triangleData[name] = std::move(f);
         }
     }
+}
+
+void transferFields(const SurfaceGeometry& g, const std::vector<SurfacePoint>& sources,
+                    const std::vector<int>& vertexOfPoint, const std::vector<int>& newIndex,
+                    const std::vector<int>& sourceTriangle, bool interpolate, TriangleMesh& out) {
+    if (!g.mesh->pointData.empty()) transferPointData(g, sources, vertexOfPoint, newIndex, out);
+    if (!g.mesh->triangleData.empty()) transferTriangleData(g, newIndex, sourceTriangle, interpolate, out);
 }
 
 }  // namespace

@@ -133,6 +133,20 @@ TriangleMesh surfacePart(const TriangleMesh& cut) {
     return s;
 }
 
+// A crack set as line cells, with the velocity U at its points if there is one per point.
+TriangleMesh crackLines(const CrackSet& cracks, const std::vector<Vec3>& velocity) {
+    TriangleMesh lines;
+    lines.points = cracks.points;
+    for (const CrackSet::Edge& e : cracks.edges) lines.lines.push_back({e.a, e.b});
+    if (velocity.size() == cracks.points.size()) {
+        Field u = makeField(FieldKind::vector, velocity.size());
+        for (std::size_t i = 0; i < velocity.size(); ++i)
+            for (int k = 0; k < 3; ++k) u.values[3 * i + k] = velocity[i][k];
+        lines.pointData["U"] = std::move(u);
+    }
+    return lines;
+}
+
 // The line cells on their own points, with the point fields of those points.
 TriangleMesh crackPart(const TriangleMesh& cut) {
     TriangleMesh c;
@@ -444,17 +458,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     }
     stats.expectedEdgeLength = expectedEdgeLength(surfaceArea(surface), s.retile.vertices);
     // The previous cracks as line cells with their velocity, for matchCrackLength below
-    TriangleMesh previousLines;
-    if (m.hasState) {
-        previousLines.points = m.cracks.points;
-        for (const CrackSet::Edge& e : m.cracks.edges) previousLines.lines.push_back({e.a, e.b});
-        if (m.velocity.size() == m.cracks.points.size()) {
-            Field u = makeField(FieldKind::vector, m.velocity.size());
-            for (std::size_t i = 0; i < m.velocity.size(); ++i)
-                for (int k = 0; k < 3; ++k) u.values[3 * i + k] = m.velocity[i][k];
-            previousLines.pointData["U"] = std::move(u);
-        }
-    }
+    const TriangleMesh previousLines = m.hasState ? crackLines(m.cracks, m.velocity) : TriangleMesh{};
     const bool hadState = m.hasState;
     const double previousTime = m.advectedTime;
 
