@@ -8,6 +8,7 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -43,29 +44,25 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-long long parseInteger(const std::string& option, const std::string& text) {
+// The whole of `text` as a long long or a double; a UsageError naming the option otherwise.
+template <class T>
+T parseWhole(const std::string& option, const std::string& text) {
+    constexpr bool integer = std::is_integral_v<T>;
     std::size_t used = 0;
-    long long value = 0;
+    T value = 0;
     try {
-        value = std::stoll(text, &used);
+        if constexpr (integer) value = std::stoll(text, &used);
+        else value = std::stod(text, &used);
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used == 0 || used != text.size()) throw UsageError(option + ": not an integer: '" + text + "'");
+    if (used == 0 || used != text.size())
+        throw UsageError(option + (integer ? ": not an integer: '" : ": not a number: '") + text + "'");
     return value;
 }
 
-double parseNumber(const std::string& option, const std::string& text) {
-    std::size_t used = 0;
-    double value = 0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != text.size()) throw UsageError(option + ": not a number: '" + text + "'");
-    return value;
-}
+long long parseInteger(const std::string& option, const std::string& text) { return parseWhole<long long>(option, text); }
+double parseNumber(const std::string& option, const std::string& text) { return parseWhole<double>(option, text); }
 
 }  // namespace
 

@@ -42,6 +42,16 @@ bool parseInt(std::string_view token, long long& value);
 // Shortest representation that reads back to the same double.
 void appendNumber(std::string& out, double value);
 void appendNumber(std::string& out, long long value);
+// One line "tag i0 i1 ...\n" of point numbers plus offset (OBJ counts from 1, OFF from 0).
+template <class Indices>
+void appendIndexRow(std::string& out, const char* tag, const Indices& indices, long long offset) {
+    out += tag;
+    for (int i : indices) {
+        out += ' ';
+        appendNumber(out, static_cast<long long>(i) + offset);
+    }
+    out += '\n';
+}
 
 // Lines of a text file with their numbers (1-based); '\r' before '\n' is dropped.
 class LineReader {

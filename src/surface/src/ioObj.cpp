@@ -89,22 +89,8 @@ std::string writeObj(const TriangleMesh& mesh) {
         }
         out += '\n';
     }
-    for (const Triangle& t : mesh.triangles) {
-        out += 'f';
-        for (int i : t) {
-            out += ' ';
-            appendNumber(out, static_cast<long long>(i) + 1);
-        }
-        out += '\n';
-    }
-    for (const Segment& s : mesh.lines) {
-        out += 'l';
-        for (int i : s) {
-            out += ' ';
-            appendNumber(out, static_cast<long long>(i) + 1);
-        }
-        out += '\n';
-    }
+    for (const Triangle& t : mesh.triangles) appendIndexRow(out, "f", t, 1);
+    for (const Segment& s : mesh.lines) appendIndexRow(out, "l", s, 1);
     return out;
 }
 

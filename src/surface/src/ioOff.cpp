@@ -117,14 +117,7 @@ std::string writeOff(const TriangleMesh& mesh) {
         }
         out += '\n';
     }
-    for (const Triangle& t : mesh.triangles) {
-        out += '3';
-        for (int i : t) {
-            out += ' ';
-            appendNumber(out, static_cast<long long>(i));
-        }
-        out += '\n';
-    }
+    for (const Triangle& t : mesh.triangles) appendIndexRow(out, "3", t, 0);
     return out;
 }
 
