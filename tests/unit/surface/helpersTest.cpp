@@ -1,6 +1,7 @@
-// The shared helpers of src/surface: UnionFind, PointGrid, the seeded samplers,
+// The shared helpers of src/surface: EditableMesh, UnionFind, PointGrid, the seeded samplers,
 // barycentric coordinates and validateMesh, each against an independent reference
 // (brute force, exact sums, hand-made defects).
+#include "crevasse/surface/editableMesh.hpp"
 #include "crevasse/surface/pointGrid.hpp"
 #include "crevasse/surface/random.hpp"
 #include "crevasse/surface/unionFind.hpp"
@@ -184,4 +185,51 @@ TEST(ValidateMesh, EveryDefectIsNamedWithItsElement) {
     EXPECT_EQ(kindOf(m), Kind::nonManifoldVertex);
     EXPECT_EQ(validateMesh(m, nullptr)->point, 2);
     EXPECT_EQ(validateMesh(m, nullptr)->fans, 2);
+}
+
+// Two triangles on the edge (0, 1) of a unit square: split at its midpoint, the four
+// triangles cover the same area, every point's list holds exactly its triangles, in the
+// documented order (t2 in t's place at e1, last at o; t then t2 at q).
+TEST(EditableMesh, SplitEdgeAndMoveCornerKeepTheIncidence) {
+    TriangleMesh square;
+    square.points = {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    square.triangles = {{0, 2, 1}, {0, 1, 3}};
+    EditableMesh mesh(square);
+    EXPECT_EQ(mesh.pointTriangles[0], (std::vector<int>{0, 1}));
+    EXPECT_EQ(mesh.edgeTriangleCount(0, 1), 2);
+    const int q = mesh.addPoint(Vec3(0.5, 0.5, 0));
+    const auto pairs = mesh.splitEdge(0, 1, q);
+    ASSERT_EQ(pairs.size(), 2u);
+    EXPECT_EQ(pairs[0], std::make_pair(0, 2));
+    EXPECT_EQ(pairs[1], std::make_pair(1, 3));
+    // (0 2 1): edge (1, 0) is its edge 2 -> e0 = 1, e1 = 0, o = 2
+    EXPECT_EQ(mesh.triangles[0], (Triangle{1, q, 2}));
+    EXPECT_EQ(mesh.triangles[2], (Triangle{q, 0, 2}));
+    EXPECT_EQ(mesh.triangles[1], (Triangle{0, q, 3}));
+    EXPECT_EQ(mesh.triangles[3], (Triangle{q, 1, 3}));
+    EXPECT_EQ(mesh.pointTriangles[0], (std::vector<int>{2, 1}));
+    EXPECT_EQ(mesh.pointTriangles[1], (std::vector<int>{0, 3}));
+    EXPECT_EQ(mesh.pointTriangles[2], (std::vector<int>{0, 2}));
+    EXPECT_EQ(mesh.pointTriangles[3], (std::vector<int>{1, 3}));
+    EXPECT_EQ(mesh.pointTriangles[q], (std::vector<int>{0, 2, 1, 3}));
+    EXPECT_EQ(mesh.edgeTriangleCount(0, 1), 0);
+    EXPECT_EQ(mesh.edgeTriangleCount(q, 2), 2);
+    double area = 0;
+    const TriangleMesh out = mesh.compact();
+    for (int t = 0; t < int(out.triangles.size()); ++t) area += triangleArea(out, t);
+    EXPECT_NEAR(area, 1.0, 1e-15);
+    // Against a rebuild from scratch: the same incidence sets.
+    for (int p = 0; p < int(mesh.points.size()); ++p) {
+        std::vector<int> listed = mesh.pointTriangles[p], fresh = pointTriangles(out)[p];
+        std::sort(listed.begin(), listed.end());
+        EXPECT_EQ(listed, fresh) << "point " << p;
+    }
+    // A copy of q takes triangle 1's corner: q's list loses 1, the copy lists it.
+    const int copy = mesh.addPoint(mesh.points[q]);
+    mesh.moveCorner(1, q, copy);
+    EXPECT_EQ(mesh.triangles[1], (Triangle{0, copy, 3}));
+    EXPECT_EQ(mesh.pointTriangles[q], (std::vector<int>{0, 2, 3}));
+    EXPECT_EQ(mesh.pointTriangles[copy], (std::vector<int>{1}));
+    EXPECT_EQ(mesh.trianglesOnEdge(q, 3), (std::vector<int>{3}));
+    EXPECT_EQ(mesh.trianglesOnEdge(copy, 3), (std::vector<int>{1}));
 }
