@@ -88,6 +88,7 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
     for (int j = 0; j < ringSize; ++j) {
         if (std::abs(s[j]) > eps) continue;
         const Vec3 d = mesh_.points[fan.ring[j]] - P;
+        if (!(d.norm() > 0)) continue;  // a spoke of zero length has no direction
         const double score = sideSign * crackDir.dot(d) / d.norm();
         if (score > bestScore) { bestScore = score; bestVertex = j; bestEdge = -1; }
     }
@@ -125,12 +126,28 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
     const bool snapA = thetaA < tolA || bestLambda < 0.02, snapB = thetaB < tolB || bestLambda > 0.98;
     if (snapA && (!snapB || thetaA <= thetaB)) return endAt(ja);
     if (snapB) return endAt(jb);
+    // A crossing whose split would leave an element without a sound frame (the edge borders
+    // a sliver) ends at the nearer corner instead.
+    if (!splitIsSound(a, b, bestLambda)) return endAt(thetaA <= thetaB ? ja : jb);
     Cut cut;
     cut.exists = true;
     cut.edgeA = a;
     cut.edgeB = b;
     cut.lambda = bestLambda;
     return cut;
+}
+
+bool CrackSurface::splitIsSound(int a, int b, double lambda) const {
+    const Vec3 q = (1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b];
+    for (int t : mesh_.trianglesOnEdge(a, b)) {
+        // The children insertOnEdge makes: (e0, q, o) and (q, e1, o) (EditableMesh::splitEdge).
+        const Triangle& tri = mesh_.triangles[t];
+        int k = 0;
+        while (!((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))) ++k;
+        const Vec3 &e0 = mesh_.points[tri[k]], &e1 = mesh_.points[tri[(k + 1) % 3]], &o = mesh_.points[tri[(k + 2) % 3]];
+        if (!hasSoundFrame({e0, q, o}) || !hasSoundFrame({q, e1, o})) return false;
+    }
+    return true;
 }
 
 int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {

@@ -34,6 +34,15 @@ Mat3 barycentricMatrix(const std::array<Vec2, 3>& m) {
     return M.inverse();
 }
 
+bool hasSoundFrame(const std::array<Vec3, 3>& p) {
+    const ElementFrame f = makeFrame(p);
+    if (!(f.area > 0.0)) return false;
+    const Vec2 e1 = f.local[1] - f.local[0], e2 = f.local[2] - f.local[0];
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    const double longest2 = std::max({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm()});
+    return std::isfinite(det) && std::abs(det) > kSoundShape * longest2;
+}
+
 double largestSingularValue(const Mat3& beta) {
     Eigen::SelfAdjointEigenSolver<Mat3> eig;
     eig.computeDirect(beta.transpose() * beta, Eigen::EigenvaluesOnly);

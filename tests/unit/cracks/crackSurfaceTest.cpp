@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cfenv>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -188,6 +189,45 @@ TEST(CrackGrowth, RelaxationStepUsesTheElementForcesOfEq38) {
         EXPECT_NEAR((cs.stress(t) - expected).norm(), 0.0, 1e-12 * (1.0 + before[t].norm())) << "triangle " << t;
     }
     EXPECT_GT(largestChange, 1e-6);  // the step does change the boundary elements
+}
+
+// Cracks across a row of slivers (row 20 of an irregular grid moved to 1e-15 above row 19:
+// cells of relative height 4e-14, as a re-tiler or a marching-cubes surface can leave them),
+// with the floating-point traps on that the solver runs with: every element the splits make
+// has a sound frame (hasSoundFrame), cracks get through the row, everything stays finite.
+// (Here the cracks cross the row by snapping to its vertices; the edge-split guard itself,
+// findCut's splitIsSound, is tested through hasSoundFrame in elementTest.cpp.)
+TEST(CrackGrowth, CracksThroughARowOfSliversMakeNoDegenerateElement) {
+    TriangleMesh mesh = irregularSquare(3);
+    const int row = kCells / 2;
+    for (int i = 0; i <= kCells; ++i)
+        mesh.points[row * (kCells + 1) + i] = mesh.points[(row - 1) * (kCells + 1) + i] + Vec3(0, 1e-15, 0);
+    int slivers = 0;
+    for (int t = 0; t < int(mesh.triangles.size()); ++t) slivers += triangleArea(mesh, t) < 1e-12 * kSpacing * kSpacing;
+    ASSERT_GE(slivers, kCells);
+    CrackParameters p = directionalX(80);
+    p.toughness = 0.5 * kSpacing;
+    feclearexcept(FE_ALL_EXCEPT);
+    feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+    CrackSurface cs(mesh, p);
+    cs.run();
+    const TriangleMesh out = crackOutputMesh(cs, CrackOutputOptions{});
+    fedisableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+    ASSERT_GT(cs.statistics().splits, 20);
+    for (int t = int(mesh.triangles.size()); t < cs.triangleCount(); ++t) {
+        const Triangle& tri = cs.triangles()[t];
+        EXPECT_TRUE(hasSoundFrame({cs.points()[tri[0]], cs.points()[tri[1]], cs.points()[tri[2]]})) << "new triangle " << t;
+    }
+    // Cracks on both sides of the sliver row (they run along y, across it).
+    double below = 0, above = 0;
+    for (std::size_t l = 0; l < out.lines.size(); ++l) {
+        const double y = 0.5 * (out.points[out.lines[l][0]].y() + out.points[out.lines[l][1]].y());
+        (y < 0.5 ? below : above) += (out.points[out.lines[l][1]] - out.points[out.lines[l][0]]).norm();
+    }
+    EXPECT_GT(below, 0.1);
+    EXPECT_GT(above, 0.1);
+    for (int t = 0; t < cs.triangleCount(); ++t) ASSERT_TRUE(cs.stress(t).allFinite()) << "triangle " << t;
+    for (const Vec3& x : out.points) ASSERT_TRUE(x.allFinite());
 }
 
 // A sliver next to the free boundary: the relaxation would blow its stress up (its

@@ -220,3 +220,23 @@ TEST(CrackClamp, CapIsEightTimesTheMeanAndIgnoresOutliers) {
               }()),
               clamped.kappaMax() * (1 + 1e-9));
 }
+
+// hasSoundFrame, the test findCut applies to the children of an edge split: a sliver of
+// relative height 1e-14 split at its long edge's middle has children of that shape, which
+// the plain "area > 0" test (the known-wrong variant, shown here) lets through; three
+// collinear points give the exactly singular M of (3.7) that barycentricMatrix would divide by.
+TEST(CrackElement, SoundFrameRejectsSliversAndCollinearPoints) {
+    const auto p = someTriangle();
+    EXPECT_TRUE(hasSoundFrame(p));
+    const Vec3 a(0, 0, 0), b(1, 0, 0), o(0.5, 1e-14, 0), q = 0.5 * (a + b);
+    EXPECT_GT(makeFrame({a, q, o}).area, 0.0);  // "area > 0" would accept the child
+    EXPECT_FALSE(hasSoundFrame({a, q, o}));
+    EXPECT_FALSE(hasSoundFrame({q, b, o}));
+    EXPECT_TRUE(hasSoundFrame({a, q, Vec3(0.5, 1e-3, 0)}));  // a thin but fine child
+    const ElementFrame line = makeFrame({a, b, Vec3(3, 0, 0)});
+    Mat3 M;
+    M << line.local[0].x(), line.local[1].x(), line.local[2].x(), line.local[0].y(), line.local[1].y(),
+        line.local[2].y(), 1, 1, 1;
+    EXPECT_EQ(M.determinant(), 0.0);
+    EXPECT_FALSE(hasSoundFrame({a, b, Vec3(3, 0, 0)}));
+}

@@ -195,6 +195,8 @@ private:
     Vec3 vertexNormal(const Fan& fan) const;
     bool splitNode(int v, const PrincipalValue& failure, std::vector<int>& touched);
     Cut findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir, double sideSign) const;
+    // Whether every child of splitting (a, b) at lambda has a sound frame (hasSoundFrame).
+    bool splitIsSound(int a, int b, double lambda) const;
     int insertOnEdge(int a, int b, double lambda, std::vector<int>& touched);
     std::vector<int> separateVertex(int v, std::vector<int>& touched);
     int findOrNewCrackId(int v);

@@ -40,6 +40,14 @@ ElementFrame makeFrame(const std::array<Vec3, 3>& p);
 // beta (3.7) for corner coordinates m; the matrix must be invertible (non-zero area).
 Mat3 barycentricMatrix(const std::array<Vec2, 3>& m);
 
+// Whether beta (3.7) can be built on the triangle without dividing by (nearly) zero: the
+// determinant of its frame coordinates (twice its area) above kSoundShape times its longest
+// edge squared, i.e. no angle below ~1e-12 rad. Decided without any division. A split of
+// a sliver's edge can leave children whose determinant rounds to zero (beta = M^-1 then
+// divides by zero: a trapped floating-point exception inside the solver).
+inline constexpr double kSoundShape = 1e-12;
+bool hasSoundFrame(const std::array<Vec3, 3>& p);
+
 // Largest singular value kappa of beta (3.16).
 double largestSingularValue(const Mat3& beta);
 
