@@ -287,10 +287,10 @@ TEST(Retile, TriangleDataTransferIsSecondOrder) {
         RetileOptions options;
         options.vertices = 1500;
         options.seed = 7;
-        options.interpolateTriangleData = true;
+        options.interpolateTriangleData = true;  // the default
         const RetileResult r = retileSurface(sphere, options);
         RetileOptions copying = options;
-        copying.interpolateTriangleData = false;  // the default: nearest input triangle
+        copying.interpolateTriangleData = false;  // the rule before: nearest input triangle
         const RetileResult rc = retileSurface(sphere, copying);
         EXPECT_EQ(rc.mesh.triangles, r.mesh.triangles);  // the same mesh, only the data differ
         const std::vector<double>& got = r.mesh.triangleData.at("stress").values;

@@ -58,12 +58,10 @@ struct RetileOptions {
     bool improveQuality = true;          // final edge-flip pass
     double flipTolerance = 2e-3;         // flipped edges stay this close to the surface, x diagonal
     double maxVerticesPerTriangle = 10;  // N above this many per input triangle is refused
-    // Triangle data: false (default) copies the value of the input triangle nearest each new
-    // triangle's centre (first order); true transfers it second order (least-squares vertex
-    // values, interpolated; README "Fields"). Not yet the default: on the killRestart case
-    // (damBreak, strain-rate stress, thesis presets) its stresses make the crack growth
-    // split into a degenerate element (a trapped floating-point exception in findCut).
-    bool interpolateTriangleData = false;
+    // Triangle data: true (default) transfers it second order (least-squares vertex values,
+    // interpolated; README "Fields"); false copies the value of the input triangle nearest
+    // each new triangle's centre (first order, the rule before).
+    bool interpolateTriangleData = true;
 };
 
 struct RetileResult {
