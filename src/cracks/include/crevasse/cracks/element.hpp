@@ -40,6 +40,14 @@ ElementFrame makeFrame(const std::array<Vec3, 3>& p);
 // beta (3.7) for corner coordinates m; the matrix must be invertible (non-zero area).
 Mat3 barycentricMatrix(const std::array<Vec2, 3>& m);
 
+// Whether beta (3.7) can be built on the triangle without dividing by (nearly) zero: the
+// determinant of its frame coordinates (twice its area) above kSoundShape times its longest
+// edge squared, i.e. no angle below ~1e-12 rad. Decided without any division. A split of
+// a sliver's edge can leave children whose determinant rounds to zero (beta = M^-1 then
+// divides by zero: a trapped floating-point exception inside the solver).
+inline constexpr double kSoundShape = 1e-12;
+bool hasSoundFrame(const std::array<Vec3, 3>& p);
+
 // Largest singular value kappa of beta (3.16).
 double largestSingularValue(const Mat3& beta);
 
@@ -81,11 +89,17 @@ struct SeparationSums {
     Mat3 tensileOuter = Mat3::Zero();
     Mat3 compressiveOuter = Mat3::Zero();
 
+    void addTensile(const Vec3& force) {
+        tensileSum += force;
+        tensileOuter += outerOverNorm(force);
+    }
+    void addCompressive(const Vec3& force) {
+        compressiveSum += force;
+        compressiveOuter += outerOverNorm(force);
+    }
     void add(const Vec3& tensileForce, const Vec3& compressiveForce) {
-        tensileSum += tensileForce;
-        compressiveSum += compressiveForce;
-        tensileOuter += outerOverNorm(tensileForce);
-        compressiveOuter += outerOverNorm(compressiveForce);
+        addTensile(tensileForce);
+        addCompressive(compressiveForce);
     }
     Mat3 tensor() const {
         return 0.5 * (-outerOverNorm(tensileSum) + tensileOuter + outerOverNorm(compressiveSum) - compressiveOuter);
