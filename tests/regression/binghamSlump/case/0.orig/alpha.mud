@@ -1,0 +1,21 @@
+/*--------------------------------*- C++ -*----------------------------------*\
+  Crevasse: a 2D Bingham slump comes to rest (tests/regression/binghamSlump)
+\*---------------------------------------------------------------------------*/
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       volScalarField;
+    object      alpha.mud;
+}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+dimensions      [0 0 0 0 0 0 0];
+internalField   uniform 0;
+boundaryField
+{
+    "(bed|walls)" { type zeroGradient; }
+    atmosphere  { type inletOutlet; inletValue uniform 0; value uniform 0; }
+    symmetryX { type symmetryPlane; }
+    frontBack { type empty; }
+}
