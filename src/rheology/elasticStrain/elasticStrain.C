@@ -421,8 +421,8 @@ Foam::elasticStrain::elasticStrain
     flowRate_(0),
     objective_(true),
     bothSidesDiffusion_(true),
-    densePhaseStrainRate_(false),
-    deviatoricFlow_(false),
+    densePhaseStrainRate_(true),
+    deviatoricFlow_(true),
     EPtr_(),
     sigmaPtr_()
 {
@@ -463,9 +463,12 @@ void Foam::elasticStrain::read
     objective_ = dict.getOrDefault<Switch>("objective", true);
     bothSidesDiffusion_ =
         dict.getOrDefault<Switch>("bothSidesDiffusion", true);
+    // Defaults true: the traction-free free surface and the flow rule on
+    // dev E (issue 15); false gives the mixture's strain rate and the
+    // rule on |E|.
     densePhaseStrainRate_ =
-        dict.getOrDefault<Switch>("densePhaseStrainRate", false);
-    deviatoricFlow_ = dict.getOrDefault<Switch>("deviatoricFlow", false);
+        dict.getOrDefault<Switch>("densePhaseStrainRate", true);
+    deviatoricFlow_ = dict.getOrDefault<Switch>("deviatoricFlow", true);
 
     if (active_)
     {

@@ -12,8 +12,9 @@ Description
 
         dE/dt = D - k_yr max(0, |E| - k_yp) E/|E| - (grad E).u      (3.4)
 
-    or, with deviatoricFlow true, the rule on dev E (Goktekin et al.),
-    k_yr max(0, |dev E| - k_yp) dev E/|dev E|, and its stress sigma_e = k_em E (3.5) enters the momentum equation of
+    or, with deviatoricFlow true (the default), the rule on dev E
+    (Goktekin et al.), k_yr max(0, |dev E| - k_yp) dev E/|dev E|, and its
+    stress sigma_e = k_em E (3.5) enters the momentum equation of
     the dense phase (3.6).
 
     One step of correct(), after the PIMPLE loop (U, phi, alpha at the new
@@ -27,19 +28,21 @@ Description
            ddt(E) + div(phi, E) - Sp(div(phi), E) = alpha D,
        the convection scheme is div(phi,E) of fvSchemes (use a bounded one,
        e.g. Gauss limitedLinear 1 or Gauss upwind). With
-       deviatoricFlow true D is the isochoric strain rate (the trace over
+       deviatoricFlow true (default) D is the isochoric strain rate (the trace over
        the solved directions removed: the material is incompressible),
-       otherwise symm(grad U). With densePhaseStrainRate true the gradient
+       otherwise symm(grad U). With densePhaseStrainRate true (default)
+       the gradient
        is the dense phase's: in the surface cells (alpha >=
        alphaMin, and alpha < 1 - alphaMin in the cell or a face neighbour)
        the velocity gradient is a least-squares one over the neighbours
        that hold dense phase (weights alpha/|d|^2), so the air exerts no
        elastic traction on the free surface; exact for linear velocities,
        so rigid motion builds no strain. Elsewhere it is grad(U) of
-       fvSchemes. By default (false) the gradient is the mixture's, grad U
-       of fvSchemes, whose surface cells see the air's velocity;
+       fvSchemes. With false the gradient is the mixture's, grad U of
+       fvSchemes, whose surface cells see the air's velocity (the free
+       surface is glued to the air, and partly filled cells creep);
     -# plastic flow rule, on the deviator with deviatoricFlow true
-       (Goktekin et al.; tr E does not flow), on E by default, integrated
+       (default; Goktekin et al.; tr E does not flow), on E with false, integrated
        exactly over the step (the direction of dev E, or E, is fixed under
        the rule): where |dev E| > k_yp
            |dev E| <- k_yp + (|dev E| - k_yp) exp(-k_yr dt),
@@ -87,11 +90,11 @@ Description
                             // k_em/(2 k_yr) in steady shear
         objective   true;   // co-rotational (objective) update, default true
         bothSidesDiffusion true;  // stabilisation of the momentum coupling
-        densePhaseStrainRate false; // true: the strain rate of the dense
-                            // phase (traction-free free surface, isochoric);
-                            // false (default): the mixture's
-        deviatoricFlow false;     // true: the flow rule on dev E and the
-                            // isochoric strain rate; false (default): the
+        densePhaseStrainRate true; // true (default): the strain rate of
+                            // the dense phase (traction-free free surface);
+                            // false: the mixture's
+        deviatoricFlow true;      // true (default): the flow rule on dev E
+                            // and the isochoric strain rate; false: the
                             // rule on |E| and symm(grad U)
     }
     \endverbatim

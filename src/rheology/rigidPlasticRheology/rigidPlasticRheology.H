@@ -19,9 +19,10 @@ Description
                             // simple-shear yield stress k_em k_yp/sqrt(2)
         flowRate    20;     // k_yr [1/s]         (>= 0)
         objective   true;   // co-rotational update of the stored strain
-        densePhaseStrainRate false; // the dense phase's strain rate at the
-                            // surface (traction-free), default the mixture's
-        deviatoricFlow false;       // the flow rule on dev E, isochoric rate
+        densePhaseStrainRate true; // the dense phase's strain rate at the
+                            // surface (traction-free; default true)
+        deviatoricFlow true;        // the flow rule on dev E, isochoric
+                            // rate (default true)
     }
 
     rigidity                // Mohr-Coulomb rigid regions
