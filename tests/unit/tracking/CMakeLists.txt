@@ -24,7 +24,8 @@ if(CREVASSE_FUZZ AND CREVASSE_HAVE_LIBFUZZER)
     # The parsers and everything they link against (crackOutputMesh in output.cpp needs the
     # crack generator and the CGAL distance).
     set(librarySources
-        src/surface/src/mesh.cpp src/surface/src/topology.cpp src/surface/src/fileIO.cpp src/surface/src/checks.cpp
+        src/surface/src/mesh.cpp src/surface/src/topology.cpp src/surface/src/editableMesh.cpp
+        src/surface/src/fileIO.cpp src/surface/src/checks.cpp
         src/cracks/src/dictionary.cpp src/cracks/src/parameters.cpp src/cracks/src/element.cpp
         src/cracks/src/crackSurface.cpp src/cracks/src/crackStress.cpp src/cracks/src/crackTopology.cpp
         src/cracks/src/crackRegistry.cpp src/cracks/src/output.cpp src/cracks/src/crackDistance.cpp
