@@ -1,29 +1,43 @@
+/*---------------------------------------------------------------------------*\
+  Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
+\*---------------------------------------------------------------------------*/
+
 #include "internalFriction.H"
-#include "rheologyModel.H"
 #include "cellSize.H"
 #include "fvm.H"
 #include "fvc.H"
 #include "Switch.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(internalFriction, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
 Foam::internalFriction::internalFriction
 (
-    const fvMesh& mesh,
+    const rheologyFields& fields,
+    const dictionary& dict,
     const mohrCoulomb& criterion,
-    const word& alphaName,
-    const dictionary& dict
+    const rigidRegions& rigidity
 )
 :
-    mesh_(mesh),
+    rheologyModel(fields, dict),
     criterion_(criterion),
-    alphaName_(alphaName),
-    active_(false),
+    rigidity_(rigidity),
     implicit_(true)
 {
     read(dict);
 }
 
 
-Foam::wordList Foam::internalFriction::keywords()
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::internalFriction::keywordList()
 {
     return {"active", "implicit"};
 }
@@ -31,35 +45,35 @@ Foam::wordList Foam::internalFriction::keywords()
 
 void Foam::internalFriction::read(const dictionary& dict)
 {
-    active_ = rheologyModel::readActive(dict);
+    rheologyModel::read(dict);
     implicit_ = dict.getOrDefault<Switch>("implicit", true);
 }
 
 
-Foam::tmp<Foam::volScalarField> Foam::internalFriction::viscosity
-(
-    const volVectorField& U,
-    const volScalarField& rho,
-    const volScalarField& p
-) const
+Foam::tmp<Foam::volScalarField>
+Foam::internalFriction::viscosity(const volVectorField& U) const
 {
-    const volScalarField& alpha = mesh_.lookupObject<volScalarField>(alphaName_);
+    const fvMesh& mesh = fields_.mesh;
+    const volScalarField& alpha = fields_.alpha;
+    const volScalarField& rho = fields_.rho;
+    const volScalarField& p = fields_.p;
     const volSymmTensorField D(symm(fvc::grad(U)));
     const equivalentStress& measure = criterion_.measure();
-    const scalarField dx(cellSize(mesh_));
-    const scalar deltaT = mesh_.time().deltaTValue();
+    const scalarField dx(cellSize(mesh));
+    const scalar deltaT = mesh.time().deltaTValue();
 
     tmp<volScalarField> teta
     (
         new volScalarField
         (
-            IOobject("frictionViscosity", mesh_.time().timeName(), mesh_),
-            mesh_,
+            IOobject("frictionViscosity", mesh.time().timeName(), mesh),
+            mesh,
             dimensionedScalar(dimPressure*dimTime, Zero)
         )
     );
     scalarField& eta = teta.ref().primitiveFieldRef();
 
+    // eta = alpha min(tau_y/(2 sigma_v(D)), eta_max), eta_max = rho dx^2/(2 dt)
     forAll(eta, celli)
     {
         const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
@@ -83,28 +97,20 @@ Foam::tmp<Foam::volScalarField> Foam::internalFriction::viscosity
 }
 
 
-Foam::tmp<Foam::volSymmTensorField> Foam::internalFriction::stress
-(
-    const volVectorField& U,
-    const volScalarField& rho,
-    const volScalarField& p
-) const
+Foam::tmp<Foam::volSymmTensorField> Foam::internalFriction::stress() const
 {
-    return 2*viscosity(U, rho, p)*symm(fvc::grad(U));
+    // sigma_f = 2 eta D
+    const volVectorField& U = fields_.U;
+    return 2*viscosity(U)*symm(fvc::grad(U));
 }
 
 
-Foam::tmp<Foam::fvVectorMatrix> Foam::internalFriction::divStress
-(
-    volVectorField& U,
-    const volScalarField& rho,
-    const volScalarField& p,
-    const volScalarField* rigid
-) const
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::internalFriction::divStress(volVectorField& U) const
 {
     if (implicit_)
     {
-        const volScalarField eta(viscosity(U, rho, p));
+        const volScalarField eta(viscosity(U));
         // div(eta (grad U + grad U^T)): the first part implicit
         return
         (
@@ -114,14 +120,18 @@ Foam::tmp<Foam::fvVectorMatrix> Foam::internalFriction::divStress
     }
 
     // Explicit: sigma_f = tau_y D/sigma_v(D) in the plastic dense cells
-    const volScalarField& alpha = mesh_.lookupObject<volScalarField>(alphaName_);
+    const fvMesh& mesh = fields_.mesh;
+    const volScalarField& alpha = fields_.alpha;
+    const volScalarField& p = fields_.p;
+    const volScalarField* rigid =
+        rigidity_.active() ? &rigidity_.rigid() : nullptr;
     const volSymmTensorField D(symm(fvc::grad(U)));
     const equivalentStress& measure = criterion_.measure();
 
     volSymmTensorField sigma
     (
-        IOobject("frictionStress", mesh_.time().timeName(), mesh_),
-        mesh_,
+        IOobject("frictionStress", mesh.time().timeName(), mesh),
+        mesh,
         dimensionedSymmTensor(dimPressure, Zero)
     );
     forAll(sigma, celli)
@@ -141,3 +151,6 @@ Foam::tmp<Foam::fvVectorMatrix> Foam::internalFriction::divStress
     tEqn.ref() += fvc::div(sigma);
     return tEqn;
 }
+
+
+// ************************************************************************* //

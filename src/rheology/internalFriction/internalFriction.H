@@ -30,6 +30,10 @@ Description
     u += dt/rho div(sigma_f) in the non-rigid dense cells (unstable for
     large mu or dt, as the thesis warns).
 
+    A rheologyModel (rheologyModel.H): its fields (U, rho, p, alpha) come
+    from rheologyFields. Built by the composite, not selected by name: it
+    shares the Mohr-Coulomb criterion of 'rigidity' and its rigid cells.
+
     Dictionary: 'friction' in constant/rheologyProperties (cohesion and
     frictionCoefficient are those of 'rigidity').
     \verbatim
@@ -48,68 +52,69 @@ SourceFiles
 #ifndef internalFriction_H
 #define internalFriction_H
 
+#include "rheologyModel.H"
 #include "mohrCoulomb.H"
-#include "volFields.H"
-#include "fvMatrices.H"
+#include "rigidRegions.H"
 
 namespace Foam
 {
 
 class internalFriction
+:
+    public rheologyModel
 {
     // Private data
 
-        const fvMesh& mesh_;
+        //- The Mohr-Coulomb criterion of 'rigidity' (tau_y)
         const mohrCoulomb& criterion_;
-        const word alphaName_;
-        bool active_;
+
+        //- The rigid regions: the explicit form skips their rigid cells
+        const rigidRegions& rigidity_;
+
         bool implicit_;
 
 public:
 
+    //- Runtime type information: the sub-dictionary's keyword. A built-in
+    //  model: built by the composite with the criterion and the rigid
+    //  regions it shares, not from the run-time selection table
+    TypeName("friction");
+
+
     internalFriction
     (
-        const fvMesh& mesh,
+        const rheologyFields& fields,
+        const dictionary& dict,
         const mohrCoulomb& criterion,
-        const word& alphaName,
-        const dictionary& dict
+        const rigidRegions& rigidity
     );
 
-    bool active() const { return active_; }
-    bool implicit() const { return implicit_; }
+    virtual ~internalFriction() = default;
 
-    //- The keywords read from 'friction' (the check of unknown ones,
-    //  dictionaryKeywords.H): a new keyword read in read() is added here
-    static wordList keywords();
 
-    void read(const dictionary& dict);
+    // Member Functions
 
-    //- The capped effective viscosity eta [Pa s], zero outside the dense
-    //  phase
-    tmp<volScalarField> viscosity
-    (
-        const volVectorField& U,
-        const volScalarField& rho,
-        const volScalarField& p
-    ) const;
+        bool implicit() const { return implicit_; }
 
-    //- The friction stress sigma_f (implicit: 2 eta D)
-    tmp<volSymmTensorField> stress
-    (
-        const volVectorField& U,
-        const volScalarField& rho,
-        const volScalarField& p
-    ) const;
+        //- The keywords read from 'friction' (the check of unknown ones,
+        //  dictionaryKeywords.H): a new keyword read in read() is added here
+        static wordList keywordList();
 
-    //- div(sigma_f) for the momentum equation; rigid (may be null) are the
-    //  cells the explicit form skips
-    tmp<fvVectorMatrix> divStress
-    (
-        volVectorField& U,
-        const volScalarField& rho,
-        const volScalarField& p,
-        const volScalarField* rigid
-    ) const;
+        virtual wordList keywords() const { return keywordList(); }
+
+        virtual void read(const dictionary& dict);
+
+        //- The capped effective viscosity eta [Pa s], zero outside the
+        //  dense phase
+        tmp<volScalarField> viscosity(const volVectorField& U) const;
+
+        //- div(sigma_f) for the momentum equation; with rigidity active the
+        //  explicit form skips its rigid cells
+        virtual tmp<fvVectorMatrix> divStress(volVectorField& U) const;
+
+        //- The friction stress sigma_f (implicit: 2 eta D) of the
+        //  solver's U
+        virtual tmp<volSymmTensorField> stress() const;
 };
 
 } // End namespace Foam

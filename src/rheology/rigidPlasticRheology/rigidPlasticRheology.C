@@ -154,7 +154,7 @@ void Foam::rigidPlasticRheology::checkKeywords() const
     (
         "rigidity", join({mohrCoulomb::keywords(), rigidRegions::keywords()})
     );
-    checkIfPresent("friction", internalFriction::keywords());
+    checkIfPresent("friction", internalFriction::keywordList());
     checkIfPresent("temperature", thermalModel::keywords());
     checkIfPresent("cracks", crackFeedback::keywords());
     // The selectable models check their own (rheologyModel::read)
@@ -258,7 +258,7 @@ void Foam::rigidPlasticRheology::readBuiltInModels()
     );
     friction_.reset
     (
-        new internalFriction(mesh_, *criterion_, alphaName(), frictionDict)
+        new internalFriction(*fields_, frictionDict, *criterion_, *rigidity_)
     );
 }
 
@@ -418,13 +418,7 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
     // Internal friction of the plastic cells (eqs 2.37, 2.38)
     if (friction_->active())
     {
-        tEqn.ref() += friction_->divStress
-        (
-            U,
-            fields_->rho,
-            fields_->p,
-            rigidity_->active() ? &rigidity_->rigid() : nullptr
-        );
+        tEqn.ref() += friction_->divStress(U);
     }
 
     // The run-time selectable models (e.g. herschelBulkley)
@@ -453,7 +447,7 @@ Foam::tmp<Foam::volSymmTensorField> Foam::rigidPlasticRheology::wallStress
     }
     if (friction_->active())
     {
-        ttau.ref() += friction_->stress(U, fields_->rho, fields_->p);
+        ttau.ref() += friction_->stress();
     }
     for (const rheologyModel& model : models_)
     {
@@ -594,7 +588,7 @@ Foam::rigidPlasticRheology::shearStress() const
     }
     if (friction_->active())
     {
-        return friction_->stress(fields_->U, fields_->rho, fields_->p);
+        return friction_->stress();
     }
     if (anySelectableActive())
     {

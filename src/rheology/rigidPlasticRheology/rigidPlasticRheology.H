@@ -80,6 +80,14 @@ Description
     models get the solver's fields as references (rheologyFields.H), built
     once here.
 
+    The built-in models on the model interface (rheologyModel.H): friction
+    (internalFriction: divStress(U), stress(), read, keywords; its fields
+    from rheologyFields). It is built here, not from the selection table,
+    with the Mohr-Coulomb criterion and the rigid regions it shares, and
+    called in the fixed order below (after elasticity, before the
+    selectable models). elasticity, rigidity, temperature and cracks keep
+    their own interfaces for now.
+
     With the temperature active (thermalModel: field T, read from the start
     time), modulus and yieldStrain of 'elasticity' and cohesion of
     'rigidity' may be run-time selectable functions of T (Function1 of T:
@@ -169,7 +177,7 @@ class rigidPlasticRheology
         //- Mohr-Coulomb rigid regions
         autoPtr<rigidRegions> rigidity_;
 
-        //- Internal friction of the plastic cells
+        //- Internal friction of the plastic cells (a rheologyModel)
         autoPtr<internalFriction> friction_;
 
         //- Temperature of the dense phase
