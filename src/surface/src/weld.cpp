@@ -1,51 +1,17 @@
 #include "crevasse/surface/weld.hpp"
 
+#include "crevasse/surface/pointGrid.hpp"
+
 #include <algorithm>
 #include <array>
 #include <numeric>
 #include <tuple>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace crevasse {
 
 namespace {
-
-using CellKey = std::array<std::uint64_t, 3>;
-
-struct CellKeyHash {
-    std::size_t operator()(const CellKey& k) const {
-        std::uint64_t h = 1469598103934665603ULL;
-        for (std::uint64_t v : k) h = (h ^ v) * 1099511628211ULL;
-        return std::size_t(h ^ (h >> 31));
-    }
-};
-
-// Bits of a double, with -0 folded onto +0.
-std::uint64_t bitsOf(double v) {
-    if (v == 0) v = 0;
-    std::uint64_t b;
-    std::memcpy(&b, &v, 8);
-    return b;
-}
-
-// Grid cells of size 2 x tolerance, so that the ball of radius tolerance around a point
-// meets at most 2 cells per axis (8 lookups instead of 27). Cell indices are kept as
-// doubles: no overflow for any coordinate. Tolerance 0: the cell is the exact position.
-CellKey cellKey(const double index[3]) {
-    CellKey key;
-    for (int d = 0; d < 3; ++d) key[std::size_t(d)] = bitsOf(index[d]);
-    return key;
-}
-
-CellKey cellOf(const Vec3& p, double tolerance) {
-    double index[3];
-    for (int d = 0; d < 3; ++d) index[d] = tolerance > 0 ? std::floor(p[d] / (2 * tolerance)) : p[d];
-    return cellKey(index);
-}
 
 template <typename Cell>
 void keepWhereValid(std::vector<Cell>& cells, FieldMap& data, const std::vector<char>& keep) {
@@ -73,7 +39,10 @@ namespace {
 std::vector<int> clusterPoints(const TriangleMesh& mesh, double tolerance, std::vector<int>& keptFrom) {
     const std::size_t nPoints = mesh.points.size();
     std::vector<int> target(nPoints, -1);
-    std::unordered_map<CellKey, std::vector<int>, CellKeyHash> keptInCell;  // kept point numbers per cell
+    // Kept points by position in cells of 2 x tolerance: the ball of radius tolerance around
+    // a point meets at most 2 cells per axis. Tolerance 0: the exact grid (equal positions).
+    // The candidates' visiting order does not matter: the nearest wins, then the lowest number.
+    PointGrid keptGrid(2 * tolerance);
     const double tolerance2 = tolerance * tolerance;
 
     for (std::size_t i = 0; i < nPoints; ++i) {
@@ -85,47 +54,19 @@ std::vector<int> clusterPoints(const TriangleMesh& mesh, double tolerance, std::
         }
         int best = -1;
         double bestDistance2 = 0;
-        auto consider = [&](const CellKey& key) {
-            const auto it = keptInCell.find(key);
-            if (it == keptInCell.end()) return;
-            for (int k : it->second) {
-                const double d2 = (mesh.points[std::size_t(keptFrom[std::size_t(k)])] - p).squaredNorm();
-                if (d2 <= tolerance2 && (best < 0 || d2 < bestDistance2 || (d2 == bestDistance2 && k < best))) {
-                    best = k;
-                    bestDistance2 = d2;
-                }
+        auto consider = [&](int k) {
+            const double d2 = (mesh.points[std::size_t(keptFrom[std::size_t(k)])] - p).squaredNorm();
+            if (d2 <= tolerance2 && (best < 0 || d2 < bestDistance2 || (d2 == bestDistance2 && k < best))) {
+                best = k;
+                bestDistance2 = d2;
             }
         };
-        if (tolerance > 0) {
-            // Per axis the cells from floor((x - tol) / 2 tol) to floor((x + tol) / 2 tol): two,
-            // rarely three with rounding; a step of +1 that no longer changes a huge index stops.
-            double candidates[3][3];
-            int count[3];
-            for (int d = 0; d < 3; ++d) {
-                const double first = std::floor((p[d] - tolerance) / (2 * tolerance));
-                const double last = std::floor((p[d] + tolerance) / (2 * tolerance));
-                count[d] = 0;
-                for (double v = first; v <= last && count[d] < 3; v += 1) {
-                    if (count[d] > 0 && v == candidates[d][count[d] - 1]) break;
-                    candidates[d][count[d]++] = v;
-                }
-            }
-            double index[3];
-            for (int k = 0; k < count[2]; ++k)
-                for (int j = 0; j < count[1]; ++j)
-                    for (int i = 0; i < count[0]; ++i) {
-                        index[0] = candidates[0][i];
-                        index[1] = candidates[1][j];
-                        index[2] = candidates[2][k];
-                        consider(cellKey(index));
-                    }
-        } else {
-            consider(cellOf(p, 0));
-        }
+        if (tolerance > 0) keptGrid.forEachInBox(p - Vec3::Constant(tolerance), p + Vec3::Constant(tolerance), consider);
+        else keptGrid.forEachAt(p, consider);
         if (best < 0) {
             best = int(keptFrom.size());
             keptFrom.push_back(int(i));
-            keptInCell[cellOf(p, tolerance)].push_back(best);
+            keptGrid.insert(p, best);
         }
         target[i] = best;
     }

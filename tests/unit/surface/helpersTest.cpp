@@ -78,6 +78,29 @@ TEST(PointGrid, NeighbourSearchFindsWhatBruteForceFinds) {
     EXPECT_EQ(inBox.size(), expected.size());
 }
 
+TEST(PointGrid, ExactGridFindsEqualPositionsOnly) {
+    // Cell size 0: -0 and +0 are one position, the next double is another.
+    PointGrid grid(0.0);
+    grid.insert(Vec3(0.0, 1.0, 2.0), 0);
+    grid.insert(Vec3(-0.0, 1.0, 2.0), 1);
+    grid.insert(Vec3(0.0, std::nextafter(1.0, 2.0), 2.0), 2);
+    std::vector<int> found;
+    grid.forEachAt(Vec3(0.0, 1.0, 2.0), [&](int i) { found.push_back(i); });
+    EXPECT_EQ(found, (std::vector<int>{0, 1}));
+}
+
+TEST(PointGrid, FarCoordinatesAreClampedNotOverflowed) {
+    // Indices beyond 2^62 cells merge into the last cell: still found by a box query.
+    PointGrid grid(1e-3);
+    const Vec3 far(1e300, -1e300, 0.5);
+    grid.insert(far, 7);
+    std::vector<int> found;
+    grid.forEachInBox(far, far, [&](int i) { found.push_back(i); });
+    EXPECT_EQ(found, std::vector<int>{7});
+    EXPECT_EQ(grid.cellOf(far)[0], 4611686018427387904LL);
+    EXPECT_EQ(grid.cellOf(far)[1], -4611686018427387904LL);
+}
+
 TEST(Random, UniformBarycentricIsUniformOverTheTriangle) {
     // The mean of uniform points of a triangle is its centroid (1/3 each) and the mean of
     // b0^2 is 1/6 (integral over the simplex); a sampler without the square root (b0 = 1 - u)

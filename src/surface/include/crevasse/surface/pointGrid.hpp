@@ -5,6 +5,11 @@
 // Only the cells that hold items are stored (a hash map from the cell's integer
 // coordinates). Queries visit the cells of a box in x, then y, then z order and, in each
 // cell, the items in the order they were inserted: deterministic.
+//
+// Cell indices beyond +-2^62 are clamped there (no integer overflow for any coordinate and
+// cell size; the far cells merge, so a query still finds every item, only more of them).
+// A cell size of 0 is the exact grid: every distinct position (-0 = +0) is a cell of its
+// own, for finding exact duplicates (forEachAt; a box has no meaning there).
 #pragma once
 
 #include "crevasse/surface/mesh.hpp"
@@ -12,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <unordered_map>
 #include <vector>
 
@@ -26,8 +32,8 @@ public:
 
     double cellSize() const { return cellSize_; }
     Cell cellOf(const Vec3& p) const {
-        return {(long long)std::floor(p.x() / cellSize_), (long long)std::floor(p.y() / cellSize_),
-                (long long)std::floor(p.z() / cellSize_)};
+        if (cellSize_ == 0.0) return {exactIndex(p.x()), exactIndex(p.y()), exactIndex(p.z())};
+        return {index(p.x()), index(p.y()), index(p.z())};
     }
     void insert(const Vec3& p, int item) { cells_[cellOf(p)].push_back(item); }
     // An item with an extent (an edge, a triangle): listed in every cell its box [lo, hi] meets.
@@ -55,6 +61,11 @@ public:
                 for (long long k = a[2]; k <= b[2]; ++k)
                     for (int item : itemsIn({i, j, k})) f(item);
     }
+    // f(item) for the items of the cell of p (in the exact grid: the items at p).
+    template <class F>
+    void forEachAt(const Vec3& p, F&& f) const {
+        for (int item : itemsIn(cellOf(p))) f(item);
+    }
     // f(item) for the items of the cell of p and its 26 neighbours.
     template <class F>
     void forEachNear(const Vec3& p, F&& f) const {
@@ -66,6 +77,18 @@ public:
     }
 
 private:
+    long long index(double x) const {
+        const double limit = 4611686018427387904.0;  // 2^62
+        const double i = std::floor(x / cellSize_);
+        if (i != i) return 0;  // NaN (an infinite coordinate over an infinite cell)
+        return (long long)(i < -limit ? -limit : i > limit ? limit : i);
+    }
+    static long long exactIndex(double x) {
+        if (x == 0) x = 0;  // -0 and +0 are one position
+        long long bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        return bits;
+    }
     struct CellHash {
         std::size_t operator()(const Cell& c) const {
             std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the three indices
