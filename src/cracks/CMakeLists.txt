@@ -9,7 +9,8 @@ crevasse_library(crevasseCracks
         src/parameters.cpp
         src/crackSurface.cpp
         src/crackStress.cpp
-        src/crackTopology.cpp
+        src/crackShadow.cpp
+        src/crackSplit.cpp
         src/crackRegistry.cpp
         src/output.cpp
         src/crackDistance.cpp

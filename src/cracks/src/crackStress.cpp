@@ -1,22 +1,183 @@
-// The stress solver of CrackSurface: node responses and thresholds, the stress shadow,
-// the separation tensor (2.29) from the element forces (3.8), and relaxation (3.14, 3.15).
-#include "crevasse/cracks/crackSurface.hpp"
+// The stress solver of a CrackSurface (crackStress.hpp): set-up, element splits, node
+// responses and thresholds, the separation tensor (2.29) from the element forces (3.8), and
+// relaxation (3.14, 3.15). The stress shadow is in crackShadow.cpp.
+#include "crevasse/cracks/crackStress.hpp"
 
 #include "crackSurfaceDetail.hpp"
+#include "crevasse/surface/random.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <vector>
 
 namespace crevasse::cracks {
 
 using namespace detail;
 
-void CrackSurface::setResponse(int v, double variation) {
+// ---------------------------------------------------------------------------------------
+// Set-up
+
+CrackStress::CrackStress(const EditableMesh& mesh, const TriangleMesh& input, const CrackParameters& params)
+    : params_(params), rng_(params.seed) {
+    const int nP = int(mesh.points.size()), nT = int(mesh.triangles.size());
+    std::vector<double> variation(nP);
+    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(mesh.points[v]);
+
+    // kappa_avg from the input triangles (3.16), then every operator is clamped to it. The
+    // mean is taken over kappa_i capped at clampFactor x their median, so that a few slivers
+    // (raw marching-cubes output has some with kappa ~1e5 x the median) cannot raise the cap;
+    // without such outliers this is the plain mean of eq 3.16.
+    frames_.resize(nT);
+    ops_.resize(nT);
+    relaxElements_.resize(nT);
+    std::vector<double> kappa(nT);
+    for (int t = 0; t < nT; ++t) {
+        const std::array<Vec3, 3> p{mesh.points[mesh.triangles[t][0]], mesh.points[mesh.triangles[t][1]], mesh.points[mesh.triangles[t][2]]};
+        frames_[t] = makeFrame(p);
+        kappa[t] = largestSingularValue(barycentricMatrix(frames_[t].local));
+    }
+    kappaMax_ = 0.0;
+    if (params_.clampFactor > 0.0) {
+        std::vector<double> sorted = kappa;
+        std::nth_element(sorted.begin(), sorted.begin() + nT / 2, sorted.end());
+        const double outlierCap = params_.clampFactor * sorted[nT / 2];
+        double sum = 0.0;
+        for (double k : kappa) sum += std::min(k, outlierCap);
+        kappaMax_ = params_.clampFactor * sum / nT;
+    }
+    for (int t = 0; t < nT; ++t) updateElement(mesh, t);
+    for (int v = 0; v < nP; ++v) setResponse(mesh, v, variation[v]);
+
+    sigma_.assign(nT, Vec3::Zero());
+    setInitialStress(mesh, input);
+
+    setUpShadow();
+}
+
+namespace {
+
+// Uniform in [0, 1) for a lattice point (splitmix64 of seed and the indices).
+double latticeUniform(std::uint64_t seed, long long i, long long j, long long k) {
+    std::uint64_t z = seed ^ (std::uint64_t(i) * 0x9E3779B97F4A7C15ULL) ^ (std::uint64_t(j) * 0xC2B2AE3D27D4EB4FULL) ^
+                      (std::uint64_t(k) * 0x165667B19E3779F9ULL);
+    z += 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return unitInterval(z);
+}
+
+}  // namespace
+
+double CrackStress::drawVariation(const Vec3& x) {
+    double u;
+    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) {
+        // Physical units: the strength's scatter is a field of the material, not of the mesh
+        // nodes (a node per draw would make the weakest node of a finer mesh weaker): uniform
+        // values on a lattice of spacing L, trilinearly interpolated at the node.
+        const double h = params_.stressShadow;
+        const Vec3 g = x / h;
+        const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
+        const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
+        u = 0.0;
+        for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+                for (int c = 0; c < 2; ++c)
+                    u += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) *
+                         latticeUniform(params_.seed, i + a, j + b, k + c);
+    } else {
+        u = uniform01(rng_);
+    }
+    return 1.0 + params_.toughnessVariation * (2.0 * u - 1.0);
+}
+
+void CrackStress::setInitialStress(const EditableMesh& mesh, const TriangleMesh& input) {
+    const StressSource& s = params_.stress;
+    const int nT = int(mesh.triangles.size());
+    if (s.type == StressSource::Type::isotropic) {
+        for (int t = 0; t < nT; ++t) sigma_[t] = pack(s.magnitude * Mat2::Identity());
+    } else if (s.type == StressSource::Type::directional) {
+        for (int t = 0; t < nT; ++t) {
+            const Vec2 d(s.direction.dot(frames_[t].u), s.direction.dot(frames_[t].v));
+            sigma_[t] = pack(s.magnitude * d * d.transpose());
+        }
+    } else {
+        auto tri = input.triangleData.find(s.fieldName);
+        auto pnt = input.pointData.find(s.fieldName);
+        const bool onTriangles = tri != input.triangleData.end() && tri->second.kind == FieldKind::symmTensor &&
+                                 tri->second.values.size() == std::size_t(nT) * 6;
+        const bool onPoints = pnt != input.pointData.end() && pnt->second.kind == FieldKind::symmTensor &&
+                              pnt->second.values.size() == input.points.size() * 6;
+        if (!onTriangles && !onPoints)
+            throw CrackInputError("stress type field: the input has no symmetric-tensor field '" + s.fieldName +
+                                  "' on its triangles or points");
+        for (int t = 0; t < nT; ++t) {
+            Mat3 xi;
+            if (onTriangles) {
+                xi = symmTensorAt(tri->second, t);
+            } else {
+                xi.setZero();
+                for (int c : mesh.triangles[t]) xi += symmTensorAt(pnt->second, c) / 3.0;
+            }
+            if (!xi.allFinite())
+                throw CrackInputError("stress field '" + s.fieldName + "' is not finite at " +
+                                      elementName(onTriangles ? "triangle" : "a corner of triangle", t));
+            sigma_[t] = pack(s.scale * toFrame(xi, frames_[t]));
+        }
+    }
+}
+
+void CrackStress::updateElement(const EditableMesh& mesh, int t) {
+    const std::array<Vec3, 3> p{mesh.points[mesh.triangles[t][0]], mesh.points[mesh.triangles[t][1]], mesh.points[mesh.triangles[t][2]]};
+    frames_[t] = makeFrame(p);
+    ops_[t] = makeOperator(p, frames_[t], kappaMax_);
+    RelaxElement& e = relaxElements_[t];
+    for (int i = 0; i < 3; ++i)
+        for (int l = 0; l < 2; ++l) {
+            e.g[i][l] = ops_[t].gradients(i, l);
+            e.ag[i][l] = -ops_[t].area * ops_[t].gradients(i, l);
+            e.D[i][l] = ops_[t].toWorld(i, l);
+        }
+}
+
+Mat2 CrackStress::stress(int t) const { return unpack(sigma_[t]); }
+Mat3 CrackStress::worldStress(int t) const { return toWorld(stress(t), frames_[t]); }
+
+void CrackStress::splitElement(const EditableMesh& mesh, int t, int t2) {
+    // t's frame and stresses are still its own until its children are updated here.
+    const ElementFrame parentFrame = frames_[t];
+    const Mat2 parentStress = stress(t);
+    const bool shadows = shadowCell_ > 0.0;
+    const Mat2 parentUnshadowed = shadows ? unpack(unshadowed_[t]) : Mat2::Zero();
+    const Mat2 parentDirections = shadows ? shadowDirections_[t] : Mat2::Zero();
+    frames_.emplace_back();
+    ops_.emplace_back();
+    relaxElements_.emplace_back();
+    sigma_.emplace_back();
+    for (int child : {t, t2}) {
+        updateElement(mesh, child);
+        sigma_[child] = pack(rotateIntoChild(parentStress, parentFrame, frames_[child]));
+        if (shadows) {
+            if (child == t2) {
+                unshadowed_.emplace_back();
+                shadowDistance_.push_back(shadowDistance_[t]);
+                shadowAxis_.push_back(shadowAxis_[t]);
+                shadowDirections_.push_back(Mat2::Zero());
+            }
+            unshadowed_[child] = pack(rotateIntoChild(parentUnshadowed, parentFrame, frames_[child]));
+            shadowDirections_[child] = rotateIntoChild(parentDirections, parentFrame, frames_[child]);
+            addToShadowGrid(child);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Nodes
+
+void CrackStress::setResponse(const EditableMesh& mesh, int v, double variation) {
     // The node's v+ under sigma = sigma_0 d d^T is sigma_0 r(d) (forces are linear in a
     // tensile stress, zeta of one sign is homogeneous in them), so with r(d) sampled over
     // the tangent directions, "v+ > sigma_t r(n+)" is "the stress across the crack plane
@@ -37,7 +198,7 @@ void CrackSurface::setResponse(int v, double variation) {
         return;
     }
     Vec3 N = Vec3::Zero();
-    for (int t : mesh_.pointTriangles[v]) N += frames_[t].area * frames_[t].n;
+    for (int t : mesh.pointTriangles[v]) N += frames_[t].area * frames_[t].n;
     N = N.norm() > 0 ? Vec3(N.normalized()) : Vec3::UnitZ();
     Vec3 axis = N.cross(std::abs(N.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
     axis.normalize();
@@ -48,12 +209,12 @@ void CrackSurface::setResponse(int v, double variation) {
         const double angle = kPi * k / kResponseDirections;
         const Vec3 d = std::cos(angle) * axis + std::sin(angle) * N.cross(axis);
         SeparationSums sums;
-        for (int t : mesh_.pointTriangles[v]) {
+        for (int t : mesh.pointTriangles[v]) {
             const Vec2 dl(d.dot(frames_[t].u), d.dot(frames_[t].v));
             const Mat2 unit = dl * dl.transpose();
-            sums.add(cornerForce(ops_[t], unit, cornerOf(mesh_.triangles[t], v)), Vec3::Zero());
+            sums.add(cornerForce(ops_[t], unit, cornerOf(mesh.triangles[t], v)), Vec3::Zero());
         }
-        const double r = mesh_.pointTriangles[v].size() < 2 ? 0.0 : std::max(0.0, largestEigen(sums.tensor()).value);
+        const double r = mesh.pointTriangles[v].size() < 2 ? 0.0 : std::max(0.0, largestEigen(sums.tensor()).value);
         response_[v0 * kResponseDirections + k] = r;
         sum += r;
     }
@@ -72,7 +233,7 @@ void CrackSurface::setResponse(int v, double variation) {
                                                   : params_.toughness * variation;
 }
 
-void CrackSurface::copyResponse(int from) {
+void CrackStress::copyResponse(int from) {
     const std::size_t n = response_.size() / kResponseDirections;
     response_.insert(response_.end(), response_.begin() + std::ptrdiff_t(from) * kResponseDirections,
                      response_.begin() + std::ptrdiff_t(from + 1) * kResponseDirections);
@@ -84,7 +245,7 @@ void CrackSurface::copyResponse(int from) {
     (void)n;
 }
 
-double CrackSurface::threshold(int v, const Vec3& direction) const {
+double CrackStress::threshold(int v, const Vec3& direction) const {
     if (!(params_.tensileStrength > 0.0)) return toughness_[v];
     const Vec3& axis = responseAxis_[v];
     const Vec3 other = responseNormal_[v].cross(axis);
@@ -98,201 +259,60 @@ double CrackSurface::threshold(int v, const Vec3& direction) const {
     return params_.tensileStrength * ((1.0 - w) * r[k0] + w * r[k1]) * variation_[v];
 }
 
-void CrackSurface::addToShadowGrid(int t) { shadowGrid_.insert(frames_[t].centroid, t); }
-
-void CrackSurface::shadowAcross(int a, int b, std::vector<int>* touched, bool arrestedAtB) {
-    // Shear lag in a brittle layer (Hutchinson & Suo 1992): beside a straight crack the
-    // traction across it, sigma_nn and sigma_nt, recovers as 1 - exp(-x/L) with the distance
-    // x; sigma_tt along the crack is untouched, and a crack in compression carries its
-    // normal stress. An element is shadowed by its nearest crack edge: one its centroid
-    // projects onto, or an end of one seen within 45 degrees of the edge's normal (so the
-    // wedges outside the kinks of a crack are covered; ahead of a crack nothing is). That is
-    // a distance in metres, the same on any mesh.
-    const double L = params_.stressShadow;
-    const Vec3 P = mesh_.points[a], d = mesh_.points[b] - mesh_.points[a];
-    const double len2 = d.squaredNorm();
-    if (!(len2 > 0.0)) return;
-    Vec3 N = Vec3::Zero();
-    for (int t : mesh_.pointTriangles[a]) N += frames_[t].area * frames_[t].n;
-    for (int t : mesh_.pointTriangles[b]) N += frames_[t].area * frames_[t].n;
-    const Vec3 nWorld = d.cross(N);
-    if (!(nWorld.norm() > 0.0)) return;
-    const Vec3 n = nWorld.normalized();
-    const double reach = kShadowReach * L;
-    const Vec3 lo = P.cwiseMin(mesh_.points[b]) - Vec3::Constant(reach), hi = P.cwiseMax(mesh_.points[b]) + Vec3::Constant(reach);
-    shadowStamp_.resize(mesh_.triangles.size(), 0);
-    ++shadowVisit_;
-    shadowGrid_.forEachInBox(lo, hi, [&](int t) {
-        if (shadowStamp_[t] == shadowVisit_) return;
-        shadowStamp_[t] = shadowVisit_;
-        const Vec3 r = frames_[t].centroid - P;
-        const double along = r.dot(d) / len2;
-        // The crack's direction near the element: the edges' normals averaged with
-        // weights length x exp(-distance / (L/4)), so that the zigzag of a crack
-        // along mesh edges does not tilt it.
-        const double nearestPoint = (r - std::clamp(along, 0.0, 1.0) * d).norm();
-        const Vec2 nl(n.dot(frames_[t].u), n.dot(frames_[t].v));
-        const double weight = std::sqrt(len2) * std::exp(-4.0 * nearestPoint / L);
-        shadowDirections_[t] += weight * nl * nl.transpose();
-        double x;
-        if (along >= 0.0 && along < 1.0) {
-            x = (r - along * d).norm();
-        } else {
-            // Beyond an end: seen from it within 45 degrees of the crack normal (this
-            // fills the wedge outside a kink; straight ahead of a crack nothing).
-            const Vec3 e = along < 0.0 ? r : Vec3(r - d);
-            x = e.norm();
-            // An arrested tip (b) shadows all around it: the next crack along the
-            // same line starts a shadow length away, not at the next node.
-            const bool allAround = arrestedAtB && along >= 1.0;
-            if (!allAround && !(std::abs(e.dot(d)) < std::sqrt(0.5) * x * std::sqrt(len2))) x = 1e300;
-        }
-        if (x > reach) x = 1e300;
-        double& nearest = shadowDistance_[t][shadowBin(t, n)];
-        if (x < nearest) nearest = x;
-        if (!(x < 1e300) && !(*std::min_element(shadowDistance_[t].begin(), shadowDistance_[t].end()) < 1e300)) return;
-        const Vec3 before = sigma_[t];
-        applyShadow(t);
-        // Only a real change sends the corners back to the queue.
-        if (touched && (sigma_[t] - before).norm() > 1e-6 * unshadowed_[t].norm())
-            for (int c : mesh_.triangles[t]) touched->push_back(c);
-    });
-}
-
-int CrackSurface::shadowBin(int t, const Vec3& normal) const {
-    const Vec3& a = shadowAxis_[t];
-    const Vec3 b = frames_[t].n.cross(a);
-    double angle = std::atan2(normal.dot(b), normal.dot(a));  // of the edge normal, mod 180 degrees
-    if (angle < 0.0) angle += kPi;
-    int bin = int(std::floor(angle / kPi * kShadowBins + 0.5));
-    return ((bin % kShadowBins) + kShadowBins) % kShadowBins;
-}
-
-void CrackSurface::applyShadow(int t) {
-    // Each family of cracks relieves the traction across itself: with n the main crack
-    // direction near the element (from shadowDirections_) and t along it, x_n the distance to
-    // the nearest crack edge whose normal lies within 45 degrees of n and x_t to the nearest
-    // one within 45 degrees of t,
-    //   s_nn -> (1 - exp(-x_n/L)) s_nn   (if s_nn > 0),   s_tt -> (1 - exp(-x_t/L)) s_tt   (if s_tt > 0),
-    //   s_nt -> (1 - exp(-x_n/L)) (1 - exp(-x_t/L)) s_nt   (each factor only where its normal stress is tensile).
-    // With one family (parallel cracks, a single crack) this is the single-crack shadow; in
-    // the corner where a crack meets another at a T both tractions go, so the stress inside
-    // a crack polygon is relieved in every direction.
-    const Mat2 s = unpack(unshadowed_[t]);
-    sigma_[t] = unshadowed_[t];
-    const Eigen::SelfAdjointEigenSolver<Mat2> directions(shadowDirections_[t]);
-    if (!(directions.eigenvalues()(1) > 0.0)) return;
-    const Vec2 nl = directions.eigenvectors().col(1);
-    const Vec2 tl(-nl.y(), nl.x());
-    // Angle of n about the element's shadow axis, in bins.
-    const Vec3 nWorld = nl.x() * frames_[t].u + nl.y() * frames_[t].v;
-    const Vec3& a = shadowAxis_[t];
-    double angle = std::atan2(nWorld.dot(frames_[t].n.cross(a)), nWorld.dot(a)) / kPi * kShadowBins;
-    double xn = 1e300, xt = 1e300;
-    for (int k = 0; k < kShadowBins; ++k) {
-        double offset = std::fmod(std::abs(k - angle), double(kShadowBins));  // bins between n and bin k, mod 180 degrees
-        offset = std::min(offset, kShadowBins - offset);
-        if (offset <= 0.25 * kShadowBins) xn = std::min(xn, shadowDistance_[t][k]);
-        else xt = std::min(xt, shadowDistance_[t][k]);
-    }
-    double snn = nl.dot(s * nl), snt = nl.dot(s * tl), stt = tl.dot(s * tl);
-    const double L = params_.stressShadow;
-    if (snn > 0.0 && xn < 1e300) {
-        const double keep = 1.0 - std::exp(-xn / L);
-        snn *= keep;
-        snt *= keep;
-    }
-    if (stt > 0.0 && xt < 1e300) {
-        const double keep = 1.0 - std::exp(-xt / L);
-        stt *= keep;
-        snt *= keep;
-    }
-    sigma_[t] = pack(snn * nl * nl.transpose() + stt * tl * tl.transpose() + snt * (nl * tl.transpose() + tl * nl.transpose()));
-}
-
-void CrackSurface::flushShadows(bool all, std::vector<int>* touched) {
-    std::vector<std::array<int, 3>> waiting;
-    for (const auto& p : pendingShadows_) {
-        if (!all && registry_.tips.count(p[0])) waiting.push_back(p);
-        else shadowAcross(p[1], p[2], touched, registry_.tips.count(p[0]) > 0);
-    }
-    pendingShadows_ = std::move(waiting);
-}
-
-void CrackSurface::flushTip(int tip, std::vector<int>* touched) {
-    std::vector<std::array<int, 3>> waiting;
-    for (const auto& p : pendingShadows_) {
-        if (p[0] != tip) waiting.push_back(p);
-        else shadowAcross(p[1], p[2], touched, true);
-    }
-    pendingShadows_ = std::move(waiting);
-}
-
-void CrackSurface::shadowAllCrackEdges() {
-    if (!(params_.stressShadow > 0.0)) return;
-    std::vector<EdgeKey> keys;
-    for (const auto& [key, id] : registry_.edges) keys.push_back(key);
-    std::sort(keys.begin(), keys.end());
-    // Coincident copies of one crack edge (its two lips) shadow once.
-    std::set<std::pair<int, int>> done;
-    for (const EdgeKey& key : keys) {
-        const int a = origin_[key.a], b = origin_[key.b];
-        if (!done.insert({std::min(a, b), std::max(a, b)}).second) continue;
-        shadowAcross(key.a, key.b, nullptr, false);
-    }
-}
-
 // ---------------------------------------------------------------------------------------
 // Failure
 
-Mat3 CrackSurface::rawSeparation(int v) const {
+Mat3 CrackStress::rawSeparation(const EditableMesh& mesh, int v) const {
     SeparationSums sums;
-    for (int t : mesh_.pointTriangles[v]) {
-        const int c = cornerOf(mesh_.triangles[t], v);
+    for (int t : mesh.pointTriangles[v]) {
+        const int c = cornerOf(mesh.triangles[t], v);
         const StressParts parts = splitStress(stress(t));
         sums.add(cornerForce(ops_[t], parts.tensile, c), cornerForce(ops_[t], parts.compressive, c));
     }
     return sums.tensor();
 }
 
-Mat3 CrackSurface::separationTensor(int v) const {
-    Mat3 zeta = rawSeparation(v);
-    auto it = registry_.tips.find(v);
-    if (it != registry_.tips.end()) zeta += it->second.boost;
+Mat3 CrackStress::separationTensor(const EditableMesh& mesh, const CrackRegistry& registry, int v) const {
+    Mat3 zeta = rawSeparation(mesh, v);
+    auto it = registry.tips.find(v);
+    if (it != registry.tips.end()) zeta += it->second.boost;
     return zeta;
 }
 
 // zeta at every node (eq. 2.29 with the forces of 3.8), the same SeparationSums and
 // cornerForce as rawSeparation, here accumulated triangle by triangle.
-void CrackSurface::computeAllSeparation(std::vector<Mat3>& zeta) const {
-    const int nP = int(mesh_.points.size());
+void CrackStress::computeAllSeparation(const EditableMesh& mesh, const CrackRegistry& registry, std::vector<Mat3>& zeta) const {
+    const int nP = int(mesh.points.size());
     std::vector<SeparationSums>& sums = sumsScratch_;
     sums.assign(std::size_t(nP), SeparationSums{});
-    for (int t = 0; t < int(mesh_.triangles.size()); ++t) {
+    for (int t = 0; t < int(mesh.triangles.size()); ++t) {
         const StressParts parts = splitStress(stress(t));
         const bool hasTension = parts.tensile.squaredNorm() > 0.0, hasCompression = parts.compressive.squaredNorm() > 0.0;
         for (int c = 0; c < 3; ++c) {
-            SeparationSums& s = sums[std::size_t(mesh_.triangles[t][c])];
+            SeparationSums& s = sums[std::size_t(mesh.triangles[t][c])];
             if (hasTension) s.addTensile(cornerForce(ops_[t], parts.tensile, c));
             if (hasCompression) s.addCompressive(cornerForce(ops_[t], parts.compressive, c));
         }
     }
     zeta.resize(nP);
     for (int v = 0; v < nP; ++v) zeta[v] = sums[std::size_t(v)].tensor();
-    for (const auto& [v, tip] : registry_.tips) zeta[v] += tip.boost;
+    for (const auto& [v, tip] : registry.tips) zeta[v] += tip.boost;
 }
 
-int CrackSurface::countFailingNodes() const {
+int CrackStress::countFailingNodes(const EditableMesh& mesh, const CrackRegistry& registry) const {
     std::vector<Mat3> zeta;
-    computeAllSeparation(zeta);
+    computeAllSeparation(mesh, registry, zeta);
     int count = 0;
-    for (int v = 0; v < int(mesh_.points.size()); ++v) {
-        if (mesh_.pointTriangles[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
+    for (int v = 0; v < int(mesh.points.size()); ++v) {
+        if (mesh.pointTriangles[v].size() < 2 || largestEigenBound(zeta[v]) <= toughness_[v]) continue;
         const PrincipalValue pv = largestEigen(zeta[v]);
         if (pv.value > threshold(v, pv.direction)) ++count;
     }
     return count;
 }
+
+// ---------------------------------------------------------------------------------------
+// Relaxation
 
 namespace {
 
@@ -316,12 +336,12 @@ inline void addElementForces(const Element& e, const int* tri, double sxx, doubl
 
 }  // namespace
 
-void CrackSurface::relax(int steps) {
+void CrackStress::relax(const EditableMesh& mesh, int steps) {
     if (steps <= 0 || params_.relaxationRate == 0.0) return;
-    const std::size_t nP = mesh_.points.size(), nT = mesh_.triangles.size();
+    const std::size_t nP = mesh.points.size(), nT = mesh.triangles.size();
     const double dt = params_.relaxationRate;
     const RelaxElement* __restrict el = relaxElements_.data();
-    const int* __restrict tris = mesh_.triangles[0].data();
+    const int* __restrict tris = mesh.triangles[0].data();
     double* __restrict sigma = sigma_[0].data();  // xx xy yy per element, contiguous
     static_assert(sizeof(Triangle) == 3 * sizeof(int) && sizeof(Vec3) == 3 * sizeof(double), "packed layout");
     forceScratch_.assign(3 * nP, 0.0);

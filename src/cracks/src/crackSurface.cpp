@@ -1,5 +1,6 @@
 #include "crevasse/cracks/crackSurface.hpp"
 
+#include "crackSplit.hpp"
 #include "crackSurfaceDetail.hpp"
 #include "crevasse/surface/validate.hpp"
 
@@ -21,8 +22,7 @@ using namespace detail;
 // ---------------------------------------------------------------------------------------
 // Set-up
 
-CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& params)
-    : params_(params), rng_(params.seed) {
+CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& params) : params_(params) {
     validate(params_);
     validateInput(input);
 
@@ -33,96 +33,19 @@ CrackSurface::CrackSurface(const TriangleMesh& input, const CrackParameters& par
     version_.assign(nP, 0);
     parent_.resize(nT);
     std::iota(parent_.begin(), parent_.end(), 0);
-
-    std::vector<double> variation(nP);
-    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(mesh_.points[v]);
-
     for (const auto& [name, field] : input.pointData) {
         if (field.values.size() != std::size_t(nP) * field.components()) continue;
-        pointFieldNames_.push_back(name);
-        pointFieldKinds_.push_back(field.kind);
-        pointFieldValues_.push_back(field.values);
+        pointFields_.names.push_back(name);
+        pointFields_.kinds.push_back(field.kind);
+        pointFields_.values.push_back(field.values);
     }
     for (const auto& [name, field] : input.triangleData)
         if (field.values.size() == std::size_t(nT) * field.components()) inputFields_.triangleData[name] = field;
-
-    // kappa_avg from the input triangles (3.16), then every operator is clamped to it. The
-    // mean is taken over kappa_i capped at clampFactor x their median, so that a few slivers
-    // (raw marching-cubes output has some with kappa ~1e5 x the median) cannot raise the cap;
-    // without such outliers this is the plain mean of eq 3.16.
-    frames_.resize(nT);
-    ops_.resize(nT);
-    relaxElements_.resize(nT);
-    std::vector<double> kappa(nT);
-    for (int t = 0; t < nT; ++t) {
-        const std::array<Vec3, 3> p{mesh_.points[mesh_.triangles[t][0]], mesh_.points[mesh_.triangles[t][1]], mesh_.points[mesh_.triangles[t][2]]};
-        frames_[t] = makeFrame(p);
-        kappa[t] = largestSingularValue(barycentricMatrix(frames_[t].local));
-    }
-    kappaMax_ = 0.0;
-    if (params_.clampFactor > 0.0) {
-        std::vector<double> sorted = kappa;
-        std::nth_element(sorted.begin(), sorted.begin() + nT / 2, sorted.end());
-        const double outlierCap = params_.clampFactor * sorted[nT / 2];
-        double sum = 0.0;
-        for (double k : kappa) sum += std::min(k, outlierCap);
-        kappaMax_ = params_.clampFactor * sum / nT;
-    }
-    for (int t = 0; t < nT; ++t) updateElement(t);
-    for (int v = 0; v < nP; ++v) setResponse(v, variation[v]);
-
-    sigma_.assign(nT, Vec3::Zero());
-    setInitialStress(input);
-
-    if (params_.stressShadow > 0.0) {
-        shadowCell_ = kShadowReach * params_.stressShadow;
-        shadowGrid_ = PointGrid(shadowCell_);
-        for (int t = 0; t < nT; ++t) addToShadowGrid(t);
-        unshadowed_ = sigma_;
-        std::array<double, kShadowBins> far;
-        far.fill(1e300);
-        shadowDistance_.assign(nT, far);
-        shadowAxis_.resize(nT);
-        for (int t = 0; t < nT; ++t) shadowAxis_[t] = frames_[t].u;
-        shadowDirections_.assign(nT, Mat2::Zero());
-    }
+    stress_ = CrackStress(mesh_, input, params_);
 }
 
-namespace {
-
-// Uniform in [0, 1) for a lattice point (splitmix64 of seed and the indices).
-double latticeUniform(std::uint64_t seed, long long i, long long j, long long k) {
-    std::uint64_t z = seed ^ (std::uint64_t(i) * 0x9E3779B97F4A7C15ULL) ^ (std::uint64_t(j) * 0xC2B2AE3D27D4EB4FULL) ^
-                      (std::uint64_t(k) * 0x165667B19E3779F9ULL);
-    z += 0x9E3779B97F4A7C15ULL;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return unitInterval(z);
-}
-
-}  // namespace
-
-double CrackSurface::drawVariation(const Vec3& x) {
-    double u;
-    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) {
-        // Physical units: the strength's scatter is a field of the material, not of the mesh
-        // nodes (a node per draw would make the weakest node of a finer mesh weaker): uniform
-        // values on a lattice of spacing L, trilinearly interpolated at the node.
-        const double h = params_.stressShadow;
-        const Vec3 g = x / h;
-        const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
-        const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
-        u = 0.0;
-        for (int a = 0; a < 2; ++a)
-            for (int b = 0; b < 2; ++b)
-                for (int c = 0; c < 2; ++c)
-                    u += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) *
-                         latticeUniform(params_.seed, i + a, j + b, k + c);
-    } else {
-        u = uniform01(rng_);
-    }
-    return 1.0 + params_.toughnessVariation * (2.0 * u - 1.0);
+CrackSplit CrackSurface::editor() {
+    return CrackSplit(mesh_, origin_, parent_, pointFields_, registry_, stress_, params_);
 }
 
 void CrackSurface::validateInput(const TriangleMesh& mesh) const {
@@ -159,57 +82,6 @@ void CrackSurface::validateInput(const TriangleMesh& mesh) const {
     }
 }
 
-void CrackSurface::setInitialStress(const TriangleMesh& input) {
-    const StressSource& s = params_.stress;
-    const int nT = int(mesh_.triangles.size());
-    if (s.type == StressSource::Type::isotropic) {
-        for (int t = 0; t < nT; ++t) sigma_[t] = pack(s.magnitude * Mat2::Identity());
-    } else if (s.type == StressSource::Type::directional) {
-        for (int t = 0; t < nT; ++t) {
-            const Vec2 d(s.direction.dot(frames_[t].u), s.direction.dot(frames_[t].v));
-            sigma_[t] = pack(s.magnitude * d * d.transpose());
-        }
-    } else {
-        auto tri = input.triangleData.find(s.fieldName);
-        auto pnt = input.pointData.find(s.fieldName);
-        const bool onTriangles = tri != input.triangleData.end() && tri->second.kind == FieldKind::symmTensor &&
-                                 tri->second.values.size() == std::size_t(nT) * 6;
-        const bool onPoints = pnt != input.pointData.end() && pnt->second.kind == FieldKind::symmTensor &&
-                              pnt->second.values.size() == input.points.size() * 6;
-        if (!onTriangles && !onPoints)
-            throw CrackInputError("stress type field: the input has no symmetric-tensor field '" + s.fieldName +
-                                  "' on its triangles or points");
-        for (int t = 0; t < nT; ++t) {
-            Mat3 xi;
-            if (onTriangles) {
-                xi = symmTensorAt(tri->second, t);
-            } else {
-                xi.setZero();
-                for (int c : mesh_.triangles[t]) xi += symmTensorAt(pnt->second, c) / 3.0;
-            }
-            if (!xi.allFinite())
-                throw CrackInputError("stress field '" + s.fieldName + "' is not finite at " +
-                                      elementName(onTriangles ? "triangle" : "a corner of triangle", t));
-            sigma_[t] = pack(s.scale * toFrame(xi, frames_[t]));
-        }
-    }
-}
-
-void CrackSurface::updateElement(int t) {
-    const std::array<Vec3, 3> p{mesh_.points[mesh_.triangles[t][0]], mesh_.points[mesh_.triangles[t][1]], mesh_.points[mesh_.triangles[t][2]]};
-    frames_[t] = makeFrame(p);
-    ops_[t] = makeOperator(p, frames_[t], kappaMax_);
-    RelaxElement& e = relaxElements_[t];
-    for (int i = 0; i < 3; ++i)
-        for (int l = 0; l < 2; ++l) {
-            e.g[i][l] = ops_[t].gradients(i, l);
-            e.ag[i][l] = -ops_[t].area * ops_[t].gradients(i, l);
-            e.D[i][l] = ops_[t].toWorld(i, l);
-        }
-}
-
-Mat2 CrackSurface::stress(int t) const { return unpack(sigma_[t]); }
-Mat3 CrackSurface::worldStress(int t) const { return toWorld(stress(t), frames_[t]); }
 
 // ---------------------------------------------------------------------------------------
 // Iteration
@@ -222,23 +94,23 @@ void CrackSurface::run() {
     for (int i = 0; i < params_.iterations; ++i) {
         const int splitsBefore = stats_.splits;
         const std::size_t pointsBefore = mesh_.points.size(), trianglesBefore = mesh_.triangles.size();
-        const std::vector<Vec3> stressBefore = sigma_;
+        const std::vector<Vec3> stressBefore = stress_.elementStresses();
         iterate();
         if (physicalUnits && stats_.splits == splitsBefore) break;
         if (stats_.splits == splitsBefore && mesh_.points.size() == pointsBefore && mesh_.triangles.size() == trianglesBefore &&
-            sigma_ == stressBefore)
+            stress_.elementStresses() == stressBefore)
             break;
     }
-    flushShadows(true, nullptr);
+    stress_.flushShadows(mesh_, registry_, true, nullptr);
 }
 
 void CrackSurface::flushArrestedTips() {
     // Tips left from the last iteration that no longer fail cast their crack's shadow first.
     std::vector<int> arrestedTips;
-    for (const auto& p : pendingShadows_)
+    for (const auto& p : stress_.pendingShadows())
         if (const PrincipalValue pv = largestEigen(separationTensor(p[0])); !(pv.value > threshold(p[0], pv.direction)))
             arrestedTips.push_back(p[0]);
-    for (int w : arrestedTips) flushTip(w, nullptr);
+    for (int w : arrestedTips) stress_.flushTip(mesh_, w, nullptr);
 }
 
 std::priority_queue<CrackSurface::QueueEntry> CrackSurface::candidateQueue(const std::vector<Mat3>& zeta) {
@@ -248,8 +120,8 @@ std::priority_queue<CrackSurface::QueueEntry> CrackSurface::candidateQueue(const
         // A node fails only with at least two incident triangles.
         if (mesh_.pointTriangles[v].size() < 2) continue;
         const double bound = largestEigenBound(zeta[v]);
-        if (bound <= toughness_[v]) continue;
-        queue.push({priority(v, bound, toughness_[v]), v, version_[v], queueRank(v)});
+        if (bound <= stress_.toughness(v)) continue;
+        queue.push({priority(v, bound, stress_.toughness(v)), v, version_[v], queueRank(v)});
         ++candidates;
     }
     stats_.lastFailingNodes = candidates;
@@ -263,7 +135,7 @@ void CrackSurface::iterate() {
     // always the one with the largest v+ while most nodes never need an eigen-solve.
     flushArrestedTips();
     std::vector<Mat3>& zeta = zetaScratch_;
-    computeAllSeparation(zeta);
+    stress_.computeAllSeparation(mesh_, registry_, zeta);
     std::priority_queue<QueueEntry> queue = candidateQueue(zeta);
     std::vector<char> exact(mesh_.points.size(), 0);
     std::vector<char> gaveUp(mesh_.points.size(), 0);
@@ -284,7 +156,7 @@ void CrackSurface::iterate() {
         const PrincipalValue pv = largestEigen(separationTensor(e.vertex));
         if (!(pv.value > threshold(e.vertex, pv.direction))) continue;
         touched.clear();
-        const bool split = splitNode(e.vertex, pv, touched);
+        const bool split = editor().splitNode(e.vertex, pv, touched);
         if (split) {
             ++splits;
             ++stats_.splits;
@@ -306,7 +178,7 @@ void CrackSurface::iterate() {
                 exact[w] = 1;
                 if (mesh_.pointTriangles[w].size() < 2) continue;
                 const Mat3 z = separationTensor(w);
-                const PrincipalValue p = largestEigenBound(z) <= toughness_[w] ? PrincipalValue{} : largestEigen(z);
+                const PrincipalValue p = largestEigenBound(z) <= stress_.toughness(w) ? PrincipalValue{} : largestEigen(z);
                 const double tau = threshold(w, p.direction);
                 if (p.value > tau) queue.push({priority(w, p.value, tau), w, version_[w], queueRank(w)});
                 else if (queueRank(w)) arrested.push_back(w);
@@ -316,7 +188,7 @@ void CrackSurface::iterate() {
         if (!split && queueRank(e.vertex)) arrested.push_back(e.vertex);
         if (!arrested.empty()) {
             std::vector<int> shadowed;
-            for (int w : arrested) flushTip(w, &shadowed);
+            for (int w : arrested) stress_.flushTip(mesh_, w, &shadowed);
             std::sort(shadowed.begin(), shadowed.end());
             shadowed.erase(std::unique(shadowed.begin(), shadowed.end()), shadowed.end());
             reevaluate(shadowed);
@@ -367,13 +239,14 @@ int CrackSurface::applyCrackSet(const CrackSet& cracks, double tolerance) {
         }
     }
     version_.resize(mesh_.points.size(), 0);
-    shadowAllCrackEdges();
+    stress_.shadowAllCrackEdges(mesh_, registry_, origin_);
     return missing;
 }
 
 int CrackSurface::openMarkedEdges(const std::set<int>& endpoints) {
     std::vector<int> touched;
-    for (int v : endpoints) separateVertex(v, touched);
+    CrackSplit split = editor();
+    for (int v : endpoints) split.separateVertex(v, touched);
     // Edges still between two triangles could not be opened.
     std::vector<EdgeKey> interior;
     for (const auto& [key, id] : registry_.edges)
@@ -404,7 +277,7 @@ int CrackSurface::applyCrackEdges(const std::vector<CrackEdge>& edges) {
         endpoints.insert(e.b);
     }
     missing += openMarkedEdges(endpoints);
-    shadowAllCrackEdges();
+    stress_.shadowAllCrackEdges(mesh_, registry_, origin_);
     return missing;
 }
 
@@ -415,11 +288,11 @@ TriangleMesh CrackSurface::cutMesh() const {
     TriangleMesh mesh;
     mesh.points = mesh_.points;
     mesh.triangles = mesh_.triangles;
-    for (std::size_t f = 0; f < pointFieldNames_.size(); ++f) {
+    for (std::size_t f = 0; f < pointFields_.names.size(); ++f) {
         Field field;
-        field.kind = pointFieldKinds_[f];
-        field.values = pointFieldValues_[f];
-        mesh.pointData[pointFieldNames_[f]] = std::move(field);
+        field.kind = pointFields_.kinds[f];
+        field.values = pointFields_.values[f];
+        mesh.pointData[pointFields_.names[f]] = std::move(field);
     }
     for (const auto& [name, source] : inputFields_.triangleData) {
         const int n = source.components();

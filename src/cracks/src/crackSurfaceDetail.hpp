@@ -1,5 +1,5 @@
-// Small helpers shared by the parts of CrackSurface (crackSurface.cpp: set-up, iteration,
-// crack sets; crackStress.cpp: the stress solver; crackTopology.cpp: mesh editing).
+// Small helpers shared by the parts of the crack solver (crackSurface.cpp: the driver;
+// crackStress.cpp, crackShadow.cpp: the stress solver; crackSplit.cpp: mesh editing).
 #pragma once
 
 #include "crevasse/cracks/element.hpp"

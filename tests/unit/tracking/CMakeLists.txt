@@ -27,7 +27,8 @@ if(CREVASSE_FUZZ AND CREVASSE_HAVE_LIBFUZZER)
         src/surface/src/mesh.cpp src/surface/src/topology.cpp src/surface/src/editableMesh.cpp
         src/surface/src/fileIO.cpp src/surface/src/checks.cpp
         src/cracks/src/dictionary.cpp src/cracks/src/parameters.cpp src/cracks/src/element.cpp
-        src/cracks/src/crackSurface.cpp src/cracks/src/crackStress.cpp src/cracks/src/crackTopology.cpp
+        src/cracks/src/crackSurface.cpp src/cracks/src/crackStress.cpp src/cracks/src/crackShadow.cpp
+        src/cracks/src/crackSplit.cpp
         src/cracks/src/crackRegistry.cpp src/cracks/src/output.cpp src/cracks/src/crackDistance.cpp
         src/tracking/src/trackerState.cpp)
     set(objects)

@@ -1,6 +1,7 @@
-// The mesh editing of CrackSurface (thesis 3.3.2): fans, the cut of a fracture plane
-// against a node's link, edge insertion, vertex separation and the vertex split.
-#include "crevasse/cracks/crackSurface.hpp"
+// The mesh editing of a crack split (crackSplit.hpp, thesis 3.3.2): fans, the cut of a
+// fracture plane against a node's link, edge insertion, vertex separation and the vertex
+// split; and the point fields carried along.
+#include "crackSplit.hpp"
 
 #include "crackSurfaceDetail.hpp"
 
@@ -14,7 +15,23 @@ namespace crevasse::cracks {
 
 using namespace detail;
 
-CrackSurface::Fan CrackSurface::orderedFan(int v) const {
+void CarriedPointFields::appendInterpolated(int a, int b, double lambda) {
+    for (std::size_t f = 0; f < values.size(); ++f) {
+        std::vector<double>& v = values[f];
+        const int n = componentCount(kinds[f]);
+        for (int k = 0; k < n; ++k) v.push_back((1.0 - lambda) * v[std::size_t(a) * n + k] + lambda * v[std::size_t(b) * n + k]);
+    }
+}
+
+void CarriedPointFields::appendCopy(int v) {
+    for (std::size_t f = 0; f < values.size(); ++f) {
+        std::vector<double>& x = values[f];
+        const int n = componentCount(kinds[f]);
+        for (int k = 0; k < n; ++k) x.push_back(x[std::size_t(v) * n + k]);
+    }
+}
+
+CrackSplit::Fan CrackSplit::orderedFan(int v) const {
     Fan fan;
     const auto& ts = mesh_.pointTriangles[v];
     const int m = int(ts.size());
@@ -61,13 +78,13 @@ CrackSurface::Fan CrackSurface::orderedFan(int v) const {
     return fan;
 }
 
-Vec3 CrackSurface::vertexNormal(const Fan& fan) const {
+Vec3 CrackSplit::vertexNormal(const Fan& fan) const {
     Vec3 n = Vec3::Zero();
-    for (int t : fan.tris) n += frames_[t].area * frames_[t].n;
+    for (int t : fan.tris) n += stress_.frame(t).area * stress_.frame(t).n;
     return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::UnitZ();
 }
 
-CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir,
+CrackSplit::Cut CrackSplit::findCut(int v, const Fan& fan, const Vec3& planeNormal, const Vec3& crackDir,
                                         double sideSign) const {
     const Vec3& P = mesh_.points[v];
     const int m = int(fan.tris.size());
@@ -137,7 +154,7 @@ CrackSurface::Cut CrackSurface::findCut(int v, const Fan& fan, const Vec3& plane
     return cut;
 }
 
-bool CrackSurface::splitIsSound(int a, int b, double lambda) const {
+bool CrackSplit::splitIsSound(int a, int b, double lambda) const {
     const Vec3 q = (1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b];
     for (int t : mesh_.trianglesOnEdge(a, b)) {
         // The children insertOnEdge makes: (e0, q, o) and (q, e1, o) (EditableMesh::splitEdge).
@@ -150,54 +167,25 @@ bool CrackSurface::splitIsSound(int a, int b, double lambda) const {
     return true;
 }
 
-int CrackSurface::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {
+int CrackSplit::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {
     const int q = mesh_.addPoint((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
     origin_.push_back(q);
-    const double variation = drawVariation((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
-    version_.push_back(0);
-    for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
-        std::vector<double>& values = pointFieldValues_[f];
-        const int n = componentCount(pointFieldKinds_[f]);
-        for (int k = 0; k < n; ++k)
-            values.push_back((1.0 - lambda) * values[std::size_t(a) * n + k] + lambda * values[std::size_t(b) * n + k]);
-    }
+    const double variation = stress_.drawVariation((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
+    fields_.appendInterpolated(a, b, lambda);
 
-    // The mesh splits first; each parent's frame and stresses are still its own until its
-    // children are updated below.
+    // The mesh splits first; each parent's frame and stresses are still its own until
+    // CrackStress updates its children.
     for (const auto& [t, t2] : mesh_.splitEdge(a, b, q)) {
-        const ElementFrame parentFrame = frames_[t];
-        const Mat2 parentStress = stress(t);
-        const bool shadows = shadowCell_ > 0.0;
-        const Mat2 parentUnshadowed = shadows ? unpack(unshadowed_[t]) : Mat2::Zero();
-        const Mat2 parentDirections = shadows ? shadowDirections_[t] : Mat2::Zero();
         parent_.push_back(parent_[t]);
-        frames_.emplace_back();
-        ops_.emplace_back();
-        relaxElements_.emplace_back();
-        sigma_.emplace_back();
-        for (int child : {t, t2}) {
-            updateElement(child);
-            sigma_[child] = pack(rotateIntoChild(parentStress, parentFrame, frames_[child]));
-            if (shadows) {
-                if (child == t2) {
-                    unshadowed_.emplace_back();
-                    shadowDistance_.push_back(shadowDistance_[t]);
-                    shadowAxis_.push_back(shadowAxis_[t]);
-                    shadowDirections_.push_back(Mat2::Zero());
-                }
-                unshadowed_[child] = pack(rotateIntoChild(parentUnshadowed, parentFrame, frames_[child]));
-                shadowDirections_[child] = rotateIntoChild(parentDirections, parentFrame, frames_[child]);
-                addToShadowGrid(child);
-            }
-        }
+        stress_.splitElement(mesh_, t, t2);
         // t = (e0, q, o), t2 = (q, e1, o)
         touched.insert(touched.end(), {mesh_.triangles[t][0], mesh_.triangles[t2][1], mesh_.triangles[t][2], q});
     }
-    setResponse(q, variation);
+    stress_.setResponse(mesh_, q, variation);
     return q;
 }
 
-std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) {
+std::vector<int> CrackSplit::separateVertex(int v, std::vector<int>& touched) {
     const std::vector<int> ts = mesh_.pointTriangles[v];
     const int m = int(ts.size());
     touched.push_back(v);
@@ -231,13 +219,8 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
     for (std::size_t g = 1; g < groups.size(); ++g) {
         const int nv = mesh_.addPoint(mesh_.points[v]);
         origin_.push_back(origin_[v]);
-        copyResponse(v);
-        version_.push_back(0);
-        for (std::size_t f = 0; f < pointFieldValues_.size(); ++f) {
-            std::vector<double>& values = pointFieldValues_[f];
-            const int n = componentCount(pointFieldKinds_[f]);
-            for (int k = 0; k < n; ++k) values.push_back(values[std::size_t(v) * n + k]);
-        }
+        stress_.copyResponse(v);
+        fields_.appendCopy(v);
         for (int i : groups[g]) {
             const int t = ts[i];
             mesh_.moveCorner(t, v, nv);
@@ -259,7 +242,7 @@ std::vector<int> CrackSurface::separateVertex(int v, std::vector<int>& touched) 
     return copies;
 }
 
-int CrackSurface::findOrNewCrackId(int v) {
+int CrackSplit::findOrNewCrackId(int v) {
     auto tip = registry_.tips.find(v);
     if (tip != registry_.tips.end()) return registry_.root(tip->second.crackId);
     int id = -1;
@@ -275,7 +258,7 @@ int CrackSurface::findOrNewCrackId(int v) {
     return id >= 0 ? id : registry_.newCrack();
 }
 
-bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<int>& touched) {
+bool CrackSplit::splitNode(int v, const PrincipalValue& failure, std::vector<int>& touched) {
     const Fan fan = orderedFan(v);
     if (!fan.valid || fan.tris.size() < 2) return false;
     const Vec3 N = vertexNormal(fan);
@@ -289,7 +272,7 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
     if (cutCount < (fan.closed ? 2 : 1)) return false;
     if (cuts[0].exists && cuts[1].exists && cuts[0].vertex >= 0 && cuts[0].vertex == cuts[1].vertex) return false;
 
-    const double excess = failure.value - threshold(v, failure.direction);
+    const double excess = failure.value - stress_.threshold(v, failure.direction);
     const int crackId = findOrNewCrackId(v);
     std::vector<int> ends;
     for (const Cut& cut : cuts) {
@@ -330,8 +313,8 @@ bool CrackSurface::splitNode(int v, const PrincipalValue& failure, std::vector<i
             if (it != registry_.edges.end() && mesh_.edgeTriangleCount(c, w) >= 2) registry_.edges.erase(it);
         }
     if (opened && params_.stressShadow > 0.0) {
-        for (int w : ends) pendingShadows_.push_back({w, v, w});
-        flushShadows(false, &touched);  // all but those ending at a tip
+        for (int w : ends) stress_.addPendingShadow(w, v, w);
+        stress_.flushShadows(mesh_, registry_, false, &touched);  // all but those ending at a tip
     }
     return opened;
 }
