@@ -4,7 +4,7 @@
 // Crack ids are raw numbers joined in a union-find when cracks meet (the root of a crack
 // is its smallest raw id); for output they are numbered 0, 1, ... in the order of each
 // crack's first edge by vertex ids. Crack edges and tips are keyed by the current vertex
-// ids of the mesh; the mesh editing (CrackSurface) keeps them up to date.
+// ids of the mesh; the mesh editing (CrackSplit, src/crackSplit.hpp) keeps them up to date.
 #pragma once
 
 #include "crevasse/cracks/element.hpp"

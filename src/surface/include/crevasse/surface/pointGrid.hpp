@@ -1,6 +1,6 @@
 // A uniform grid of cubic cells holding items (point or element numbers) by position: the
-// neighbour searches of re-tiling (repulsion, boundary walls), crack matching and the crack
-// stress shadow.
+// neighbour searches of re-tiling (repulsion, boundary walls), crack matching, the crack
+// stress shadow and welding (weld.cpp).
 //
 // Only the cells that hold items are stored (a hash map from the cell's integer
 // coordinates). Queries visit the cells of a box in x, then y, then z order and, in each
