@@ -98,12 +98,5 @@ setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
 
-Info<< "Reading rheologyProperties\n" << endl;
-rigidPlasticRheology rheology
-(
-    mesh,
-    wordList({mixture.phase1Name(), mixture.phase2Name()})
-);
-
 #include "createMRF.H"
 #include "createFvOptions.H"

@@ -72,6 +72,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+    #include "createRheology.H"
 
     turbulence->validate();
 

@@ -35,6 +35,12 @@ struct rheologyFields
     //- Velocity and volume flux: a rigid projection changes them
     volVectorField& U;
     surfaceScalarField& phi;
+
+    //- The volume flux of the dense phase over the step: the solver's MULES
+    //  flux alphaPhi10 (createAlphaFluxes.H), updated by each step's alpha
+    //  equation. It is alpha1's, the first phase of transportProperties,
+    //  which the dense phase is in every case of the project
+    const surfaceScalarField& alphaPhi;
 };
 
 } // End namespace Foam

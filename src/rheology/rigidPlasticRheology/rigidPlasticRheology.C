@@ -99,7 +99,8 @@ void Foam::rigidPlasticRheology::makeFields()
             mesh_.lookupObject<volScalarField>("rho"),
             mesh_.lookupObject<volScalarField>("p"),
             mesh_.lookupObjectRef<volVectorField>("U"),
-            mesh_.lookupObjectRef<surfaceScalarField>("phi")
+            mesh_.lookupObjectRef<surfaceScalarField>("phi"),
+            alphaPhi_
         }
     );
 }
@@ -149,13 +150,13 @@ void Foam::rigidPlasticRheology::checkKeywords() const
             check(*dictPtr, keys);
         }
     };
-    checkIfPresent("elasticity", elasticStrain::keywords());
+    checkIfPresent("elasticity", elasticStrain::keywordList());
     checkIfPresent
     (
         "rigidity", join({mohrCoulomb::keywords(), rigidRegions::keywords()})
     );
     checkIfPresent("friction", internalFriction::keywordList());
-    checkIfPresent("temperature", thermalModel::keywords());
+    checkIfPresent("temperature", thermalModel::keywordList());
     checkIfPresent("cracks", crackFeedback::keywords());
     // The selectable models check their own (rheologyModel::read)
 }
@@ -212,7 +213,7 @@ void Foam::rigidPlasticRheology::readPhase()
 void Foam::rigidPlasticRheology::readBuiltInModels()
 {
     // The temperature first: the other parameters may be functions of it
-    const dictionary* temperatureDict = findDict("temperature");
+    const dictionary temperatureDict(modelDict("temperature"));
     if (thermal_)
     {
         thermal_->read(temperatureDict);
@@ -221,10 +222,7 @@ void Foam::rigidPlasticRheology::readBuiltInModels()
     {
         thermal_.reset
         (
-            new thermalModel
-            (
-                mesh_, alphaName(), densePhaseDensity(), temperatureDict
-            )
+            new thermalModel(*fields_, temperatureDict, densePhaseDensity())
         );
     }
     const bool withTemperature = thermal_->active();
@@ -246,7 +244,7 @@ void Foam::rigidPlasticRheology::readBuiltInModels()
     }
     elasticity_.reset
     (
-        new elasticStrain(mesh_, alphaName(), elasticityDict, withTemperature)
+        new elasticStrain(*fields_, elasticityDict, withTemperature)
     );
     criterion_.reset
     (
@@ -352,12 +350,14 @@ void Foam::rigidPlasticRheology::readControls()
 Foam::rigidPlasticRheology::rigidPlasticRheology
 (
     const fvMesh& mesh,
-    const wordList& phaseNames
+    const wordList& phaseNames,
+    const surfaceScalarField& alphaPhi
 )
 :
     IOdictionary(rheologyPropertiesIO(mesh)),
     mesh_(mesh),
     phaseNames_(phaseNames),
+    alphaPhi_(alphaPhi),
     phaseName_(),
     elasticity_(),
     criterion_(),
@@ -479,15 +479,12 @@ Foam::rigidPlasticRheology::elasticWallStress() const
 }
 
 
-void Foam::rigidPlasticRheology::solveTemperature
-(
-    const surfaceScalarField& alphaPhi
-)
+void Foam::rigidPlasticRheology::solveTemperature()
 {
     if (thermal_->active())
     {
         // Energy equation of the dense phase, then the parameters from T
-        thermal_->correct(alphaPhi);
+        thermal_->correct();
         updateParameters();
     }
 }

@@ -80,13 +80,18 @@ Description
     models get the solver's fields as references (rheologyFields.H), built
     once here.
 
-    The built-in models on the model interface (rheologyModel.H): friction
-    (internalFriction: divStress(U), stress(), read, keywords; its fields
-    from rheologyFields). It is built here, not from the selection table,
-    with the Mohr-Coulomb criterion and the rigid regions it shares, and
-    called in the fixed order below (after elasticity, before the
-    selectable models). elasticity, rigidity, temperature and cracks keep
-    their own interfaces for now.
+    The built-in models on the model interface (rheologyModel.H: divStress,
+    correct, deltaTFactor, stress, read, keywords; their fields from
+    rheologyFields): elasticity (elasticStrain), friction (internalFriction)
+    and temperature (thermalModel). They are built here, not from the
+    selection table, with what they share (elasticity: whether the
+    temperature is on; friction: the Mohr-Coulomb criterion and the rigid
+    regions; temperature: the density of the dense phase), held as typed
+    pointers for their couplings (E, modulus, updateParameters, T,
+    checkFixedDeltaT) and called in the fixed order below (elasticity,
+    friction, then the selectable models; the temperature in
+    solveTemperature). rigidity and cracks keep their own interfaces for
+    now.
 
     With the temperature active (thermalModel: field T, read from the start
     time), modulus and yieldStrain of 'elasticity' and cohesion of
@@ -111,8 +116,9 @@ Description
 
     The solver calls, per time step:
     - divStress(U): the rheology's stresses in the momentum equation;
-    - solveTemperature(alphaPhi): after the PIMPLE loop, the energy
-      equation and the parameters from the new T (TEqn.H);
+    - solveTemperature(): after the PIMPLE loop, the energy equation with
+      the step's MULES flux (rheologyFields::alphaPhi) and the parameters
+      from the new T (TEqn.H);
     - findRigidBodies(): then the cracks (cohesion cut, elastic strain
       released across them) and the rigid regions (their test with the
       elastic stress of the stored strain, the stress this step's momentum
@@ -164,6 +170,9 @@ class rigidPlasticRheology
 
         //- The phases of the two-phase mixture
         const wordList phaseNames_;
+
+        //- The solver's MULES flux of the dense phase (rheologyFields)
+        const surfaceScalarField& alphaPhi_;
 
         //- Name of the dense phase
         word phaseName_;
@@ -254,8 +263,15 @@ public:
     // Constructors
 
         //- Read constant/rheologyProperties; phaseNames are the phases of
-        //  the two-phase mixture, one of which must be named by 'phase'
-        rigidPlasticRheology(const fvMesh& mesh, const wordList& phaseNames);
+        //  the two-phase mixture, one of which must be named by 'phase';
+        //  alphaPhi is the solver's MULES flux of the step (alphaPhi10 of
+        //  createAlphaFluxes.H), which the temperature moves with
+        rigidPlasticRheology
+        (
+            const fvMesh& mesh,
+            const wordList& phaseNames,
+            const surfaceScalarField& alphaPhi
+        );
 
 
     // Member Functions
@@ -303,11 +319,11 @@ public:
             //  whose traction the momentum equation applies at wall faces
             tmp<volSymmTensorField> elasticWallStress() const;
 
-            //- After the PIMPLE loop, before correct(): one step of the
-            //  energy equation with the dense phase's flux of the step
+            //- After the PIMPLE loop, before findRigidBodies(): one step of
+            //  the energy equation with the dense phase's flux of the step
             //  (the solver's MULES flux), then the parameters from the new
             //  T. Does nothing when the temperature is off.
-            void solveTemperature(const surfaceScalarField& alphaPhi);
+            void solveTemperature();
 
             //- After the PIMPLE loop: the cracks, then the rigid test: the
             //  rigid bodies and their motion, which the solver projects U

@@ -2,9 +2,9 @@
   Crevasse: rigid-plastic and elasto-plastic flow for OpenFOAM
 -------------------------------------------------------------------------------
 Description
-    The elastic force in the momentum equation (divStress: eq 3.6 and the
-    both-sides diffusion) and the time-step limit of explicit elasticity
-    (docs/elasticity.md): the
+    The elastic stress (stress: eq 3.5, sigmaE), its force in the momentum
+    equation (divStress: eq 3.6 and the both-sides diffusion) and the
+    time-step limit of explicit elasticity (docs/elasticity.md): the
     elastic Courant number 0.5 c_e dt sum_f |S_f|/V, c_e = sqrt(alpha k_em/rho),
     below maxElasticCo (controlDict, default 0.5); a fixed step above it is
     refused.
@@ -12,11 +12,48 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "elasticStrain.H"
+#include "faceMinimum.H"
 #include "fvc.H"
 #include "fvm.H"
 #include "fvMatrices.H"
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceAlpha() const
+{
+    return faceFraction(alpha(), "alphaMinf");
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::elasticStrain::faceModulus() const
+{
+    return faceMinimum(modulus_.field(), "modulusf");
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volSymmTensorField> Foam::elasticStrain::stress() const
+{
+    return tmp<volSymmTensorField>
+    (
+        new volSymmTensorField
+        (
+            "sigmaE",
+            alpha()*modulus_.field()*E()
+        )
+    );
+}
+
+
+void Foam::elasticStrain::updateStress()
+{
+    if (active_)
+    {
+        *sigmaPtr_ = stress();
+    }
+}
+
 
 Foam::tmp<Foam::fvVectorMatrix>
 Foam::elasticStrain::divStress(volVectorField& U) const
@@ -78,7 +115,7 @@ Foam::scalar Foam::elasticStrain::maxElasticCo() const
 Foam::scalar Foam::elasticStrain::courantNumber() const
 {
     const volScalarField& alpha1 = alpha();
-    const volScalarField& rho = mesh_.lookupObject<volScalarField>("rho");
+    const volScalarField& rho = fields_.rho;
 
     // 0.5 sum_f |S_f| / V: the inverse cell size of the other Courant numbers
     const scalarField sumMagSf

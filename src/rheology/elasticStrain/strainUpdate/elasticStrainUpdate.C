@@ -160,9 +160,8 @@ void Foam::elasticStrain::correct()
 
     volSymmTensorField& E = *EPtr_;
     const volScalarField& alpha1 = alpha();
-    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
-    const surfaceScalarField& phi =
-        mesh_.lookupObject<surfaceScalarField>("phi");
+    const volVectorField& U = fields_.U;
+    const surfaceScalarField& phi = fields_.phi;
 
     // densePhaseStrainRate: the velocity gradient of the dense phase,
     // one-sided (least squares over the neighbours that hold dense phase) in

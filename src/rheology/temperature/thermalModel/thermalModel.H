@@ -7,41 +7,32 @@ Class
 Description
     The temperature T of the dense phase (field "T" [K], read from the start
     time), carried with the dense phase, conducted through it and cooled at
-    its free surface (docs/lava.md):
+    its free surface (docs/lava.md, which derives the discretisation):
 
         d(alpha T)/dt + div(alphaPhi T) - div(alpha_f kappa grad T)
           = - a_s (h + h_r(T)) (T - T_amb)/(rho c_p)
 
     alpha the dense phase fraction and alphaPhi its flux (the MULES flux of
-    the step, so the energy of the dense phase moves with the dense phase
-    and not with the air), kappa = k/(rho c_p) the thermal diffusivity,
-    alpha_f = min(alpha_P, alpha_N) on a face (no conduction across a face
-    to air), h the heat transfer coefficient of the surface, and
-    h_r = epsilon sigma_SB (T^2 + T_amb^2)(T + T_amb) the radiative one, so
-    that h_r (T - T_amb) = epsilon sigma_SB (T^4 - T_amb^4).
+    the step, rheologyFields::alphaPhi, so the energy of the dense phase
+    moves with the dense phase and not with the air), kappa = k/(rho c_p)
+    the thermal diffusivity, alpha_f = min(alpha_P, alpha_N) on a face (no
+    conduction across a face to air), h the heat transfer coefficient of
+    the surface, h_r = epsilon sigma_SB (T^2 + T_amb^2)(T + T_amb) the
+    radiative one, and a_s = 2 alpha |grad alpha| the surface area per
+    volume, on the dense side of the surface.
 
-    a_s = 2 alpha |grad alpha| is the surface area per volume given to the
-    dense phase: its integral over a cell layer across the surface is the
-    surface area (integral of 2 alpha over alpha from 0 to 1 is 1), like
-    that of |grad alpha|, but it lies on the dense side (zero in air), so
-    the heat is taken from the dense phase; for a surface on a cell face it
-    is all in the dense cell below.
-
-    Discretisation (one implicit Euler step after the PIMPLE loop, with the
-    fluxes of the step): subtracting T times the dense phase's continuity
-    equation (which the MULES flux satisfies) gives
-
+    One implicit Euler step per time step (correct(), after the PIMPLE
+    loop), T times the dense phase's continuity equation subtracted:
         alpha^o ddt(T) + div(alphaPhi, T) - Sp(div(alphaPhi), T)
           - laplacian(alpha_f kappa, T) = - Sp(r, T) + r T_amb,
+    r = a_s (h + h_r(T^o))/(rho c_p): bounded with Gauss upwind. The
+    capacity alpha^o is kept above capacityMin: an empty cell keeps its T
+    (the air has no energy equation; its T is a placeholder).
 
-    r = a_s (h + h_r(T^o))/(rho c_p). Every coefficient is non-negative,
-    so with a bounded convection scheme (Gauss upwind) T stays between
-    T_amb and the largest initial or boundary temperature. The capacity
-    alpha^o is kept above 1e-8: an empty cell keeps its value, and lava
-    flowing into it brings its own temperature (a cell gets the dense
-    phase's temperature, not a mixture with the air's). The air has no
-    energy equation: its T is a placeholder (initial T_amb, or the last
-    temperature of the lava that left the cell), its effect is h.
+    A rheologyModel (rheologyModel.H) with no stress of its own: its
+    fields (alpha, alphaPhi) come from rheologyFields, and the composite
+    calls correct() at its own place (solveTemperature) and hands T to the
+    parameters that are functions of it (temperatureDependentParameter).
 
     The case needs div(phi,T) (the scheme of the alphaPhi flux; use
     Gauss upwind for boundedness) in fvSchemes and a solver for T in
@@ -64,28 +55,25 @@ Description
 
 SourceFiles
     thermalModel.C
+    read/thermalModelRead.C (the dictionary and the field T)
+    energyEquation/thermalModelEnergy.C (correct: the energy equation)
+    report/thermalModelReport.C (the printed range and mean)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef thermalModel_H
 #define thermalModel_H
 
-#include "volFields.H"
-#include "surfaceFields.H"
+#include "rheologyModel.H"
 
 namespace Foam
 {
 
 class thermalModel
+:
+    public rheologyModel
 {
     // Private data
-
-        const fvMesh& mesh_;
-
-        //- Name of the dense phase's volume fraction field (alpha.<phase>)
-        const word alphaName_;
-
-        bool active_;
 
         //- k [W/m/K]
         scalar conductivity_;
@@ -94,7 +82,7 @@ class thermalModel
         scalar specificHeat_;
 
         //- rho of the dense phase [kg/m^3]
-        scalar density_;
+        const scalar density_;
 
         //- h [W/m^2/K]
         scalar heatTransferCoefficient_;
@@ -142,6 +130,11 @@ class thermalModel
 
 public:
 
+    //- Runtime type information: the sub-dictionary's keyword. A built-in
+    //  model: built by the composite with the density of the dense phase,
+    //  not from the run-time selection table
+    TypeName("temperature");
+
     //- Stefan-Boltzmann constant [W/m^2/K^4]
     static const scalar sigmaSB;
 
@@ -151,28 +144,21 @@ public:
 
     // Constructors
 
-        //- Construct from the 'temperature' dictionary (null: inactive);
-        //  density is that of the dense phase
+        //- Construct from the 'temperature' dictionary (a missing one is
+        //  '{ active false; }'); density is that of the dense phase
         thermalModel
         (
-            const fvMesh& mesh,
-            const word& alphaName,
-            scalar density,
-            const dictionary* dictPtr
+            const rheologyFields& fields,
+            const dictionary& dict,
+            scalar density
         );
 
 
-    // Member Functions
+    //- Destructor
+    virtual ~thermalModel() = default;
 
-        bool active() const { return active_; }
-        scalar conductivity() const { return conductivity_; }
-        scalar specificHeat() const { return specificHeat_; }
-        scalar heatTransferCoefficient() const
-        {
-            return heatTransferCoefficient_;
-        }
-        scalar emissivity() const { return emissivity_; }
-        scalar ambientTemperature() const { return ambientTemperature_; }
+
+    // Member Functions
 
         //- Thermal diffusivity k/(rho c_p) [m^2/s]
         scalar diffusivity() const
@@ -183,16 +169,24 @@ public:
         //- The temperature (only when active)
         const volScalarField& T() const;
 
-        //- One step of the energy equation with the dense phase's flux of
-        //  the step (the solver's MULES flux alphaPhi)
-        void correct(const surfaceScalarField& alphaPhi);
-
-        //- Re-read (runTimeModifiable); dictPtr null: inactive
         //- The keywords read from 'temperature' (the check of unknown ones,
         //  dictionaryKeywords.H): a new keyword read in read() is added here
-        static wordList keywords();
+        static wordList keywordList();
 
-        void read(const dictionary* dictPtr);
+        virtual wordList keywords() const { return keywordList(); }
+
+        //- Re-read (runTimeModifiable)
+        virtual void read(const dictionary& dict);
+
+        //- One step of the energy equation with the dense phase's flux of
+        //  the step (rheologyFields::alphaPhi)
+        virtual void correct();
+
+        //- No force in the momentum equation: an empty matrix
+        virtual tmp<fvVectorMatrix> divStress(volVectorField& U) const;
+
+        //- No stress: zero
+        virtual tmp<volSymmTensorField> stress() const;
 };
 
 } // End namespace Foam
