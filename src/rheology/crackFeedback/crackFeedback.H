@@ -9,11 +9,12 @@ Description
     piece it names). The surfaceCracks function object, running inside the
     solver, publishes the crack edges on the free surface every time step
     (the crackPlanes object in the mesh registry, crackPlanes.H: the ends of
-    each crack edge and the unit normal into the dense phase there). Each edge a b, swept into the material by
-    the crack depth d along the inward normal n, is a crack plane: the
-    quadrilateral a - d n, b - d n, b + d n, a + d n. It reaches as far
-    out of the material as into it: where a crack has opened, its points lie
-    on the surface down in the gap, and the lips above them must be cut too.
+    each crack edge and the unit normal into the dense phase there). Each
+    edge a b, swept into the material by the crack depth d along the inward
+    normal n, is a crack plane: the quadrilateral a - d n, b - d n,
+    b + d n, a + d n. It reaches as far out of the material as into it:
+    where a crack has opened, its points lie on the surface down in the
+    gap, and the lips above them must be cut too.
 
     A face is a crack face when the segment between the centres of its two
     cells crosses a crack plane (coupled faces: the centre of the cell on
@@ -40,7 +41,11 @@ Description
     \endverbatim
 
 SourceFiles
-    crackFeedback.C
+    crackFeedback.C (construction, read, update)
+    crackFaces/crackGeometry.C (the crack faces and cut cells)
+    planeGrid/crackPlaneGrid.C (the crack planes and their search grid)
+    cells/crackFeedbackCells.C (cohesion cut, elastic strain released)
+    publisher/crackFeedbackPublisher.C (the surfaceCracks function object)
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,6 +54,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "boolList.H"
+#include "crackPlanes.H"
 
 namespace Foam
 {
@@ -83,6 +89,10 @@ class crackFeedback
         //  function object (advecting every step) is in the controlDict's
         //  functions and function objects are on
         void checkPublisher(const dictionary& dict) const;
+
+        //- The crack edges the surfaceCracks function object published;
+        //  FatalIOError (naming 'cracks') when none registered them
+        const crackPlanes& published() const;
 
 
 public:
