@@ -152,7 +152,8 @@ void Foam::rigidPlasticRheology::checkKeywords() const
     checkIfPresent("elasticity", elasticStrain::keywords());
     checkIfPresent
     (
-        "rigidity", join({mohrCoulomb::keywords(), rigidRegions::keywords()})
+        "rigidity",
+        join({mohrCoulomb::keywords(), rigidRegions::keywordList()})
     );
     checkIfPresent("friction", internalFriction::keywordList());
     checkIfPresent("temperature", thermalModel::keywords());
@@ -254,7 +255,7 @@ void Foam::rigidPlasticRheology::readBuiltInModels()
     );
     rigidity_.reset
     (
-        new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
+        new rigidRegions(*fields_, rigidityDict, *criterion_)
     );
     friction_.reset
     (
@@ -268,7 +269,7 @@ void Foam::rigidPlasticRheology::readCracks()
     if
     (
         rigidity_->active()
-     && rigidity_->stress() == rigidRegions::stressSource::elastic
+     && rigidity_->testSource() == rigidRegions::stressSource::elastic
      && !elasticity_->active()
     )
     {
@@ -524,11 +525,12 @@ void Foam::rigidPlasticRheology::correctRigidity()
     // the momentum equation of this step applied (elasticStrain::divStress)
     const tmp<volSymmTensorField> tau
     (
-        rigidity_->stress() == rigidRegions::stressSource::elastic
+        rigidity_->testSource() == rigidRegions::stressSource::elastic
       ? elasticity_->stress()
-      : rigidity_->strainRateStress(fields_->U, fields_->rho)
+      : rigidity_->stress()
     );
-    rigidity_->correct(fields_->U, fields_->rho, fields_->p, tau());
+    rigidity_->setTestStress(tau());
+    rigidity_->correct();
 }
 
 
@@ -611,7 +613,7 @@ Foam::rigidPlasticRheology::shearStress() const
         }
         return ttau;
     }
-    return rigidity_->strainRateStress(fields_->U, fields_->rho);
+    return rigidity_->stress();
 }
 
 

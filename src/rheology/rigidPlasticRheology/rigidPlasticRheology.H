@@ -80,13 +80,18 @@ Description
     models get the solver's fields as references (rheologyFields.H), built
     once here.
 
-    The built-in models on the model interface (rheologyModel.H): friction
-    (internalFriction: divStress(U), stress(), read, keywords; its fields
-    from rheologyFields). It is built here, not from the selection table,
-    with the Mohr-Coulomb criterion and the rigid regions it shares, and
-    called in the fixed order below (after elasticity, before the
-    selectable models). elasticity, rigidity, temperature and cracks keep
-    their own interfaces for now.
+    The built-in models on the model interface (rheologyModel.H, their
+    fields from rheologyFields): rigidity (rigidRegions: correct() the
+    rigid test and the bodies, divStress(U) empty, stress() the
+    strain-rate estimate) and friction (internalFriction: divStress(U),
+    stress()). They are built here, not from the selection table, with the
+    Mohr-Coulomb criterion they share (friction also with the rigid
+    regions), and called in the fixed order below: friction after
+    elasticity, before the selectable models; rigidity in
+    findRigidBodies(), after the cracks, with the test stress set here
+    (setTestStress). elasticity and temperature keep their own interfaces
+    for now; cracks (crackFeedback) is the coupling of the surface cracks,
+    not a stress model.
 
     With the temperature active (thermalModel: field T, read from the start
     time), modulus and yieldStrain of 'elasticity' and cohesion of
@@ -174,7 +179,7 @@ class rigidPlasticRheology
         //- The Mohr-Coulomb yield criterion of rigidity and friction
         autoPtr<mohrCoulomb> criterion_;
 
-        //- Mohr-Coulomb rigid regions
+        //- Mohr-Coulomb rigid regions (a rheologyModel)
         autoPtr<rigidRegions> rigidity_;
 
         //- Internal friction of the plastic cells (a rheologyModel)

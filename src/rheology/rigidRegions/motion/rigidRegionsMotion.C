@@ -4,8 +4,8 @@
 Description
     The sums of the bodies and their rigid motion (rigidRegions.H, item 3;
     the sums: bodies/rigidRegionBody.H, the wall rule:
-    wallContact/rigidWallContact.H), and the fields that carry a body's
-    rotation to the next step (rigidBody, rigidSpin).
+    wallContact/rigidWallContact.H), the fields that carry a body's
+    rotation to the next step (rigidBody, rigidSpin), and the report.
 
 \*---------------------------------------------------------------------------*/
 
@@ -76,13 +76,10 @@ Foam::rigidRegions::cellSpin(const volVectorField& U) const
 }
 
 
-void Foam::rigidRegions::sumBodies
-(
-    const volVectorField& U,
-    const volScalarField& rho,
-    const volScalarField& p
-)
+void Foam::rigidRegions::sumBodies(const volVectorField& U)
 {
+    const volScalarField& rho = fields_.rho;
+    const volScalarField& p = fields_.p;
     const rigidBodyCells cells(mesh_, cellBody_);
 
     // Mass, centre and momentum first: the moments need the centre
@@ -137,6 +134,39 @@ void Foam::rigidRegions::storeBodyFields()
     }
     rigidBody_.correctBoundaryConditions();
     spin_.correctBoundaryConditions();
+}
+
+
+void Foam::rigidRegions::report() const
+{
+    label nRigid = 0;
+    for (const label bi : cellBody_)
+    {
+        if (bi >= 0) ++nRigid;
+    }
+    reduce(nRigid, sumOp<label>());
+    Info<< "Rigid regions: " << nRigid << " rigid cells in "
+        << bodies_.size() << " bodies" << endl;
+
+    if (!report_)
+    {
+        return;
+    }
+    forAll(bodies_, bi)
+    {
+        const body& b = bodies_[bi];
+        Info<< "    body " << bi << ": cells " << label(b.nCells)
+            << " mass " << b.mass << " centre " << b.centre
+            << " momentum " << b.momentum
+            << " projected " << b.mass*b.velocity
+            << " angularMomentum " << b.angularMomentum
+            << " projected " << (b.inertia & b.omega)
+            << " velocity " << b.velocity << " omega " << b.omega
+            << " stick " << label(b.stickFaces)
+            << " slip " << label(b.slipFaces)
+            << " friction " << b.frictionForce
+            << endl;
+    }
 }
 
 

@@ -20,13 +20,11 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::rigidRegions::markRigidCells
-(
-    const volScalarField& alpha,
-    const volScalarField& p,
-    const volSymmTensorField& tau
-)
+void Foam::rigidRegions::markRigidCells()
 {
+    const volScalarField& alpha = fields_.alpha;
+    const volScalarField& p = fields_.p;
+    const symmTensorField& tau = testStress_.primitiveField();
     const equivalentStress& measure = criterion_.measure();
     scalarField& rigid = rigid_.primitiveFieldRef();
 
