@@ -7,7 +7,7 @@
 #include "pointFields.H"
 #include "volPointInterpolation.H"
 #include "isoSurfaceTopo.H"
-#include "fvcGrad.H"
+#include "strainRateStress.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -206,34 +206,12 @@ tmp<volSymmTensorField> cellStress
 
         case stressType::strainRate:
         {
-            // sigma = -rho D dx^2/dt (thesis 2.5.2.5; docs/sand.md)
-            const scalar rho = settings.denseDensity();
+            // sigma = -rho dx^2/dt D, the rigid test's (strainRateStress.H)
             const scalar dt =
-                settings.deltaT > 0 ? settings.deltaT : mesh.time().deltaTValue();
-
-            tmp<volSymmTensorField> tsigma
-            (
-                tmp<volSymmTensorField>::New
-                (
-                    "strainRateStress",
-                    symm(fvc::grad(U))*(-rho/dt)
-                )
-            );
-            volSymmTensorField& sigma = tsigma.ref();
-
-            const scalarField dxSqr(pow(mesh.V().field(), 2.0/3.0));
-            sigma.primitiveFieldRef() *= dxSqr;
-            forAll(sigma.boundaryField(), patchi)
-            {
-                const labelUList& faceCells =
-                    mesh.boundary()[patchi].faceCells();
-                symmTensorField& pf = sigma.boundaryFieldRef()[patchi];
-                forAll(pf, i)
-                {
-                    pf[i] *= dxSqr[faceCells[i]];
-                }
-            }
-            return tsigma;
+                settings.deltaT > 0
+              ? settings.deltaT
+              : mesh.time().deltaTValue();
+            return strainRateStress(U, settings.denseDensity(), dt);
         }
 
         case stressType::none:

@@ -34,8 +34,9 @@ Description
     'elasticStress' a missing elastic stress (elasticity off) falls back to
     'stress strainRate' (or 'none' without a density), with a note.
 
-    strainRate is the rigid-test estimate of docs/sand.md:
-    sigma = -rho D dx^2/dt with D = symm(grad U) and dx = cbrt(V_cell).
+    strainRate is the rigid-test estimate of docs/sand.md (strainRateStress.H):
+    sigma = -rho D dx^2/dt with D = symm(grad U) and dx the cell size
+    (cbrt(V), sqrt(V/depth) in a 2D case).
 
 SourceFiles
     freeSurfaceSettings.C

@@ -22,9 +22,11 @@ Description
         eta = alpha min(tau_y/(2 sigma_v(D)), eta_max),
         eta_max = rho dx^2/(2 dt),
 
-    the cap at which the viscous stress 2 eta D equals the strain-rate
-    estimate rho dx^2/dt D of the rigid test: the capped cells are exactly
-    those the rigid test holds. Stable for any mu and dt.
+    the cap at which the viscous stress 2 eta D is as large as the
+    strain-rate estimate -rho dx^2/dt D of the rigid test (strainRateStress.H;
+    opposite orientation): with von Mises or Tresca, which do not see the
+    sign, the capped cells are exactly those the rigid test holds. Stable for
+    any mu and dt.
 
     implicit false: the explicit Euler form of the thesis,
     u += dt/rho div(sigma_f) in the non-rigid dense cells (unstable for

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "rigidRegions.H"
+#include "strainRateStress.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -28,7 +29,10 @@ Foam::rigidRegions::divStress(volVectorField& U) const
 
 Foam::tmp<Foam::volSymmTensorField> Foam::rigidRegions::stress() const
 {
-    return strainRateStress(fields_.U, fields_.rho);
+    return strainRateStress
+    (
+        fields_.U, fields_.rho.primitiveField(), mesh_.time().deltaTValue()
+    );
 }
 
 

@@ -203,17 +203,11 @@ public:
         //- The stress of the next rigid test, kept in the dense cells
         void setTestStress(const volSymmTensorField& tau);
 
-        //- The strain-rate estimate of the stress, rho dx^2/dt D
-        tmp<volSymmTensorField> strainRateStress
-        (
-            const volVectorField& U,
-            const volScalarField& rho
-        ) const;
-
         //- Empty: the bodies are a projection, not a stress
         virtual tmp<fvVectorMatrix> divStress(volVectorField& U) const;
 
-        //- The strain-rate estimate of the solver's U
+        //- The strain-rate estimate -rho dx^2/dt D of the solver's U
+        //  (strainRateStress.H)
         virtual tmp<volSymmTensorField> stress() const;
 
         //- The rigid cells for the test stress, their bodies and the

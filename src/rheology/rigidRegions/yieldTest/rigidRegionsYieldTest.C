@@ -3,9 +3,7 @@
 -------------------------------------------------------------------------------
 Description
     The rigid cells and the bodies they form (rigidRegions.H, items 1 and 2):
-    the shear stress of the test (strainRateStress: tau = rho dx^2/dt D,
-    the stress that would cancel this step's deformation), the
-    Mohr-Coulomb test in the dense cells, the surface cells next to a
+    the Mohr-Coulomb test in the dense cells, the surface cells next to a
     cell that holds, and the connected components of the rigid cells
     (OpenFOAM's regionSplit, global across processors), with the crack
     faces closed.
@@ -15,8 +13,6 @@ Description
 #include "rigidRegions.H"
 #include "coupledNeighbour.H"
 #include "regionSplit.H"
-#include "cellSize.H"
-#include "fvc.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -163,36 +159,5 @@ Foam::labelList Foam::rigidRegions::findBodies(label& nBodies)
     nRegions_ = regions.nRegions();
     return cellBody;
 }
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::tmp<Foam::volSymmTensorField> Foam::rigidRegions::strainRateStress
-(
-    const volVectorField& U,
-    const volScalarField& rho
-) const
-{
-    const scalarField dx(cellSize(mesh_));
-    const scalar deltaT = mesh_.time().deltaTValue();
-
-    tmp<volSymmTensorField> ttau
-    (
-        new volSymmTensorField
-        (
-            IOobject("strainRateStress", mesh_.time().timeName(), mesh_),
-            symm(fvc::grad(U))
-        )
-    );
-    volSymmTensorField& tau = ttau.ref();
-    tau.dimensions().reset(dimPressure);
-    forAll(tau, celli)
-    {
-        tau[celli] *= rho[celli]*sqr(dx[celli])/deltaT;
-    }
-    // The boundary values are not used
-    tau.boundaryFieldRef() = symmTensor::zero;
-    return ttau;
-}
-
 
 // ************************************************************************* //
