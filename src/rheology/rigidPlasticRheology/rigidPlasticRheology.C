@@ -153,7 +153,8 @@ void Foam::rigidPlasticRheology::checkKeywords() const
     checkIfPresent("elasticity", elasticStrain::keywordList());
     checkIfPresent
     (
-        "rigidity", join({mohrCoulomb::keywords(), rigidRegions::keywords()})
+        "rigidity",
+        join({mohrCoulomb::keywords(), rigidRegions::keywordList()})
     );
     checkIfPresent("friction", internalFriction::keywordList());
     checkIfPresent("temperature", thermalModel::keywordList());
@@ -252,7 +253,7 @@ void Foam::rigidPlasticRheology::readBuiltInModels()
     );
     rigidity_.reset
     (
-        new rigidRegions(mesh_, *criterion_, alphaName(), rigidityDict)
+        new rigidRegions(*fields_, rigidityDict, *criterion_)
     );
     friction_.reset
     (
@@ -266,7 +267,7 @@ void Foam::rigidPlasticRheology::readCracks()
     if
     (
         rigidity_->active()
-     && rigidity_->stress() == rigidRegions::stressSource::elastic
+     && rigidity_->testSource() == rigidRegions::stressSource::elastic
      && !elasticity_->active()
     )
     {
@@ -521,11 +522,12 @@ void Foam::rigidPlasticRheology::correctRigidity()
     // the momentum equation of this step applied (elasticStrain::divStress)
     const tmp<volSymmTensorField> tau
     (
-        rigidity_->stress() == rigidRegions::stressSource::elastic
+        rigidity_->testSource() == rigidRegions::stressSource::elastic
       ? elasticity_->stress()
-      : rigidity_->strainRateStress(fields_->U, fields_->rho)
+      : rigidity_->stress()
     );
-    rigidity_->correct(fields_->U, fields_->rho, fields_->p, tau());
+    rigidity_->setTestStress(tau());
+    rigidity_->correct();
 }
 
 
@@ -608,7 +610,7 @@ Foam::rigidPlasticRheology::shearStress() const
         }
         return ttau;
     }
-    return rigidity_->strainRateStress(fields_->U, fields_->rho);
+    return rigidity_->stress();
 }
 
 

@@ -82,16 +82,20 @@ Description
 
     The built-in models on the model interface (rheologyModel.H: divStress,
     correct, deltaTFactor, stress, read, keywords; their fields from
-    rheologyFields): elasticity (elasticStrain), friction (internalFriction)
-    and temperature (thermalModel). They are built here, not from the
-    selection table, with what they share (elasticity: whether the
-    temperature is on; friction: the Mohr-Coulomb criterion and the rigid
-    regions; temperature: the density of the dense phase), held as typed
-    pointers for their couplings (E, modulus, updateParameters, T,
-    checkFixedDeltaT) and called in the fixed order below (elasticity,
-    friction, then the selectable models; the temperature in
-    solveTemperature). rigidity and cracks keep their own interfaces for
-    now.
+    rheologyFields): elasticity (elasticStrain), rigidity (rigidRegions),
+    friction (internalFriction) and temperature (thermalModel). They are
+    built here, not from the selection table, with what they share
+    (elasticity: whether the temperature is on; rigidity: the Mohr-Coulomb
+    criterion; friction: the criterion and the rigid regions; temperature:
+    the density of the dense phase), held as typed pointers for their
+    couplings (E, modulus, updateParameters, T, checkFixedDeltaT,
+    setTestStress) and called in the fixed order below: elasticity,
+    friction, then the selectable models in divStress; the temperature in
+    solveTemperature; rigidity in findRigidBodies(), after the cracks, with
+    the test stress set here (setTestStress; its divStress is empty, its
+    stress() the strain-rate estimate, not added to the wall stress).
+    cracks (crackFeedback) is the coupling of the surface cracks, not a
+    stress model.
 
     With the temperature active (thermalModel: field T, read from the start
     time), modulus and yieldStrain of 'elasticity' and cohesion of
@@ -183,7 +187,7 @@ class rigidPlasticRheology
         //- The Mohr-Coulomb yield criterion of rigidity and friction
         autoPtr<mohrCoulomb> criterion_;
 
-        //- Mohr-Coulomb rigid regions
+        //- Mohr-Coulomb rigid regions (a rheologyModel)
         autoPtr<rigidRegions> rigidity_;
 
         //- Internal friction of the plastic cells (a rheologyModel)
