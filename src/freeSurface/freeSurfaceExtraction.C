@@ -206,7 +206,7 @@ tmp<volSymmTensorField> cellStress
 
         case stressType::strainRate:
         {
-            // sigma = -rho dx^2/dt D, the rigid test's (strainRateStress.H)
+            // sigma = rho dx^2/dt D, the rigid test's (strainRateStress.H)
             const scalar dt =
                 settings.deltaT > 0
               ? settings.deltaT

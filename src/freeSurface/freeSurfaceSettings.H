@@ -35,7 +35,7 @@ Description
     'stress strainRate' (or 'none' without a density), with a note.
 
     strainRate is the rigid-test estimate of docs/sand.md (strainRateStress.H):
-    sigma = -rho D dx^2/dt with D = symm(grad U) and dx the cell size
+    sigma = rho D dx^2/dt with D = symm(grad U) and dx the cell size
     (cbrt(V), sqrt(V/depth) in a 2D case).
 
 SourceFiles

@@ -23,9 +23,9 @@ Description
         eta_max = rho dx^2/(2 dt),
 
     the cap at which the viscous stress 2 eta D is as large as the
-    strain-rate estimate -rho dx^2/dt D of the rigid test (strainRateStress.H;
-    opposite orientation): with von Mises or Tresca, which do not see the
-    sign, the capped cells are exactly those the rigid test holds. Stable for
+    strain-rate estimate rho dx^2/dt D of the rigid test (strainRateStress.H):
+    the capped cells are exactly those the rigid test holds, and at the cap
+    the friction stress is the test's stress. Stable for
     any mu and dt.
 
     implicit false: the explicit Euler form of the thesis,

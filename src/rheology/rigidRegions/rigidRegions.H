@@ -206,7 +206,7 @@ public:
         //- Empty: the bodies are a projection, not a stress
         virtual tmp<fvVectorMatrix> divStress(volVectorField& U) const;
 
-        //- The strain-rate estimate -rho dx^2/dt D of the solver's U
+        //- The strain-rate estimate rho dx^2/dt D of the solver's U
         //  (strainRateStress.H)
         virtual tmp<volSymmTensorField> stress() const;
 

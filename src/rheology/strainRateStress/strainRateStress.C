@@ -27,12 +27,12 @@ Foam::tmp<Foam::volSymmTensorField> Foam::strainRateStress
     volSymmTensorField& tau = ttau.ref();
     tau.dimensions().reset(dimPressure);
 
-    // -(rho dx^2/dt): the factor of each cell, negated exactly
+    // rho dx^2/dt: the factor of each cell
     const scalarField dx(cellSize(mesh));
     scalarField factor(dx.size());
     forAll(factor, celli)
     {
-        factor[celli] = -(rho[celli]*sqr(dx[celli])/deltaT);
+        factor[celli] = rho[celli]*sqr(dx[celli])/deltaT;
     }
     tau.primitiveFieldRef() *= factor;
     forAll(tau.boundaryField(), patchi)

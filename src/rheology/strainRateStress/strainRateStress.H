@@ -5,7 +5,10 @@ Description
     The strain-rate estimate of the stress (thesis 2.5.2.5, docs/sand.md
     section 2): the stress that would cancel this step's deformation,
 
-        tau = -rho dx^2/dt D,     D = symm(grad U),
+        tau = rho dx^2/dt D,      D = symm(grad U),
+
+    tension positive like every stress of the project (an extension rate
+    is resisted by a tension; docs/sand.md says why not the thesis' sign),
 
     dx the cell size (cellSize.H: V^(1/3), sqrt(V/depth) in a 2D case).
     The one definition of the rigid test (rigidRegions, stress strainRate)
@@ -25,7 +28,7 @@ SourceFiles
 namespace Foam
 {
 
-//- tau = -rho dx^2/dt D of the velocity U, rho per cell [kg/m^3]
+//- tau = rho dx^2/dt D of the velocity U, rho per cell [kg/m^3]
 tmp<volSymmTensorField> strainRateStress
 (
     const volVectorField& U,

@@ -47,7 +47,7 @@ def stress(mode, x, y, z, rho=0.0, dx=0.0, dt=1.0):
         s, p = elasticStress(x, y, z), pressure(x, y, z)
         return (s[0] - p, s[1], s[2], s[3] - p, s[4], s[5] - p)
     if mode == "strainRate":
-        return tuple(-rho * d * dx * dx / dt for d in strainRate())
+        return tuple(rho * d * dx * dx / dt for d in strainRate())
     raise ValueError("unknown stress mode " + mode)
 
 
