@@ -329,6 +329,18 @@ void Foam::rigidPlasticRheology::readSelectableModels()
 }
 
 
+void Foam::rigidPlasticRheology::listStressModels()
+{
+    stressModels_.clear();
+    stressModels_.append(elasticity_.get());
+    stressModels_.append(friction_.get());
+    for (rheologyModel& model : models_)
+    {
+        stressModels_.append(&model);
+    }
+}
+
+
 void Foam::rigidPlasticRheology::readControls()
 {
     readPhase();
@@ -340,6 +352,7 @@ void Foam::rigidPlasticRheology::readControls()
     readSelectableModels();
     readBuiltInModels();
     readCracks();
+    listStressModels();
     updateParameters();
 
     stress_.writeOpt() = active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE;
@@ -369,6 +382,7 @@ Foam::rigidPlasticRheology::rigidPlasticRheology
     fields_(),
     models_(),
     modelTypes_(),
+    stressModels_(),
     stress_
     (
         IOobject
@@ -410,20 +424,9 @@ Foam::rigidPlasticRheology::divStress(volVectorField& U) const
         new fvVectorMatrix(U, dimForce)
     );
 
-    // elasticity: the divergence of the elastic stress (eq 3.6)
-    if (elasticity_->active())
-    {
-        tEqn.ref() += elasticity_->divStress(U);
-    }
-
-    // Internal friction of the plastic cells (eqs 2.37, 2.38)
-    if (friction_->active())
-    {
-        tEqn.ref() += friction_->divStress(U);
-    }
-
-    // The run-time selectable models (e.g. herschelBulkley)
-    for (const rheologyModel& model : models_)
+    // elasticity (eq 3.6), friction (eqs 2.37, 2.38), the selectable
+    // models (e.g. herschelBulkley), in that order
+    for (const rheologyModel& model : stressModels_)
     {
         if (model.active())
         {
@@ -442,15 +445,7 @@ Foam::tmp<Foam::volSymmTensorField> Foam::rigidPlasticRheology::wallStress
 ) const
 {
     tmp<volSymmTensorField> ttau(2*muEff*symm(fvc::grad(U)));
-    if (elasticity_->active())
-    {
-        ttau.ref() += elasticity_->stress();
-    }
-    if (friction_->active())
-    {
-        ttau.ref() += friction_->stress();
-    }
-    for (const rheologyModel& model : models_)
+    for (const rheologyModel& model : stressModels_)
     {
         if (model.active())
         {
@@ -616,14 +611,9 @@ Foam::rigidPlasticRheology::shearStress() const
 
 Foam::scalar Foam::rigidPlasticRheology::deltaTFactor() const
 {
+    // e.g. elasticity's elastic Courant number limit (maxElasticCo)
     scalar factor = GREAT;
-
-    // elasticity: the elastic Courant number limit (maxElasticCo)
-    if (elasticity_->active())
-    {
-        factor = min(factor, elasticity_->deltaTFactor());
-    }
-    for (const rheologyModel& model : models_)
+    for (const rheologyModel& model : stressModels_)
     {
         if (model.active())
         {

@@ -154,6 +154,7 @@ SourceFiles
 #include "crackFeedback.H"
 #include "rheologyModel.H"
 #include "PtrList.H"
+#include "UPtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -206,6 +207,11 @@ class rigidPlasticRheology
         PtrList<rheologyModel> models_;
         wordList modelTypes_;
 
+        //- The models whose stress enters the momentum equation, in the
+        //  order their divStress, stress and deltaTFactor add up:
+        //  elasticity, friction, then the selectable models (not owned)
+        UPtrList<rheologyModel> stressModels_;
+
         //- The stress of the dense phase, -p I + tau ("stress"), written
         volSymmTensorField stress_;
 
@@ -229,6 +235,9 @@ class rigidPlasticRheology
 
         //- The run-time selectable models of the sub-dictionaries present
         void readSelectableModels();
+
+        //- stressModels_ from the models built
+        void listStressModels();
 
         void readControls();
 
