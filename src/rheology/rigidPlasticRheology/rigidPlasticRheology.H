@@ -136,6 +136,8 @@ Description
 
 SourceFiles
     rigidPlasticRheology.C
+    read/rigidPlasticRheologyRead.C
+    steps/rigidPlasticRheologySteps.C
 
 \*---------------------------------------------------------------------------*/
 
