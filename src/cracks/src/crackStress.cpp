@@ -317,21 +317,11 @@ int CrackStress::countFailingNodes(const EditableMesh& mesh, const CrackRegistry
 namespace {
 
 // Forces of one element with stress (sxx, sxy, syy) on its corners (3.8), added to force:
-// cornerForce's f = -A D sigma grad b_c on the flat copy of the operators (ag = -A grad b),
-// for the relaxation's hot loop (the 100k-triangle bench frame). The two differ only in the
-// order of rounding; changing either would change every result in the last bits.
-// Test CrackGrowth.RelaxationStepUsesTheElementForcesOfEq38 holds them together.
+// addCornerForce, the same arithmetic as cornerForce, on the flat copy of the operators.
 template <class Element>
 inline void addElementForces(const Element& e, const int* tri, double sxx, double sxy, double syy,
                              double* __restrict force) {
-    for (int c = 0; c < 3; ++c) {
-        const double a0 = sxx * e.ag[c][0] + sxy * e.ag[c][1];
-        const double a1 = sxy * e.ag[c][0] + syy * e.ag[c][1];
-        double* f = force + 3 * std::size_t(tri[c]);
-        f[0] += e.D[0][0] * a0 + e.D[0][1] * a1;
-        f[1] += e.D[1][0] * a0 + e.D[1][1] * a1;
-        f[2] += e.D[2][0] * a0 + e.D[2][1] * a1;
-    }
+    for (int c = 0; c < 3; ++c) addCornerForce(e.D, e.ag[c], sxx, sxy, sxy, syy, force + 3 * std::size_t(tri[c]));
 }
 
 }  // namespace

@@ -158,7 +158,7 @@ TEST(CrackGrowth, SplitsKeepTheWorldStressOfTheParent) {
     for (int t = 0; t < cs.triangleCount(); ++t) EXPECT_NEAR((cs.worldStress(t) - expected).norm(), 0.0, 1e-12);
 }
 
-// The relaxation's hot loop codes eq. 3.8 a second time, on flat arrays (crackStress.cpp);
+// The relaxation's hot loop applies eq. 3.8 (addCornerForce) on flat arrays (crackStress.cpp);
 // here one step (3.14, 3.15) is computed again from cornerForce, the reference form:
 // d_n = dt sum_t f_t,n, d eps_t = sym(sum_i grad b_i (D^T d_i)^T). An irregular grid under
 // a directional stress (its boundary nodes carry net forces). A flat kernel without the

@@ -64,9 +64,28 @@ struct ElementOperator {
 
 ElementOperator makeOperator(const std::array<Vec3, 3>& p, const ElementFrame& frame, double kappaMax);
 
+// Eq. 3.8 on one corner, the one place it is written: f += D (sigma ag), with
+// ag = -A grad b_c of the corner and D = toWorld. Plain doubles, so that the node
+// responses and split decisions (cornerForce) and the relaxation's hot loop over all
+// elements (CrackStress::relax) round alike, bit for bit.
+inline void addCornerForce(const double (&D)[3][2], const double (&ag)[2], double s00, double s01, double s10,
+                           double s11, double* f) {
+    const double a0 = s00 * ag[0] + s01 * ag[1];
+    const double a1 = s10 * ag[0] + s11 * ag[1];
+    f[0] += D[0][0] * a0 + D[0][1] * a1;
+    f[1] += D[1][0] * a0 + D[1][1] * a1;
+    f[2] += D[2][0] * a0 + D[2][1] * a1;
+}
+
 // Force of a constant stress (2x2 in the frame) on corner c (3.8): -A D sigma grad b_c.
 inline Vec3 cornerForce(const ElementOperator& op, const Mat2& sigma, int c) {
-    return -op.area * (op.toWorld * (sigma * op.gradients.row(c).transpose()));
+    const double D[3][2] = {{op.toWorld(0, 0), op.toWorld(0, 1)},
+                            {op.toWorld(1, 0), op.toWorld(1, 1)},
+                            {op.toWorld(2, 0), op.toWorld(2, 1)}};
+    const double ag[2] = {-op.area * op.gradients(c, 0), -op.area * op.gradients(c, 1)};
+    double f[3] = {0.0, 0.0, 0.0};
+    addCornerForce(D, ag, sigma(0, 0), sigma(0, 1), sigma(1, 0), sigma(1, 1), f);
+    return Vec3(f[0], f[1], f[2]);
 }
 // The same on the three corners.
 std::array<Vec3, 3> nodeForces(const ElementOperator& op, const Mat2& sigma);
