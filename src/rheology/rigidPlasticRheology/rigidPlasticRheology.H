@@ -209,8 +209,8 @@ class rigidPlasticRheology
         PtrList<rheologyModel> models_;
         wordList modelTypes_;
 
-        //- The models whose stress enters the momentum equation, in the
-        //  order their divStress, stress and deltaTFactor add up:
+        //- The active models whose stress enters the momentum equation,
+        //  in the order their divStress, stress and deltaTFactor add up:
         //  elasticity, friction, then the selectable models (not owned)
         UPtrList<rheologyModel> stressModels_;
 

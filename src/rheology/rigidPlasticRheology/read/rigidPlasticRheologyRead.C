@@ -274,12 +274,21 @@ void Foam::rigidPlasticRheology::readSelectableModels()
 
 void Foam::rigidPlasticRheology::listStressModels()
 {
+    // The active ones, in their order; made again on each read of the file
     stressModels_.clear();
-    stressModels_.append(elasticity_.get());
-    stressModels_.append(friction_.get());
+    UPtrList<rheologyModel> all;
+    all.append(elasticity_.get());
+    all.append(friction_.get());
     for (rheologyModel& model : models_)
     {
-        stressModels_.append(&model);
+        all.append(&model);
+    }
+    for (rheologyModel& model : all)
+    {
+        if (model.active())
+        {
+            stressModels_.append(&model);
+        }
     }
 }
 
