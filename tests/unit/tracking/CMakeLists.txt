@@ -31,6 +31,10 @@ if(CREVASSE_FUZZ AND CREVASSE_HAVE_LIBFUZZER)
         src/cracks/src/crackSplit.cpp
         src/cracks/src/crackRegistry.cpp src/cracks/src/output.cpp src/cracks/src/crackDistance.cpp
         src/tracking/src/trackerState.cpp)
+    # Every header of the libraries: a custom command's IMPLICIT_DEPENDS does not see the
+    # include flags above, so a changed header would leave a stale object behind.
+    file(GLOB_RECURSE libraryHeaders CONFIGURE_DEPENDS
+         ${root}/src/surface/*.hpp ${root}/src/cracks/*.hpp ${root}/src/tracking/*.hpp)
     set(objects)
     foreach(source ${librarySources})
         string(REPLACE "/" "_" objectName ${source})
@@ -39,8 +43,7 @@ if(CREVASSE_FUZZ AND CREVASSE_HAVE_LIBFUZZER)
             OUTPUT ${object}
             COMMAND ${CREVASSE_FUZZ_CXX} -std=c++17 -O1 -g -fsanitize=fuzzer-no-link ${sanitize} ${includeFlags}
                     -c ${root}/${source} -o ${object}
-            DEPENDS ${root}/${source}
-            IMPLICIT_DEPENDS CXX ${root}/${source}
+            DEPENDS ${root}/${source} ${libraryHeaders}
             COMMENT "Compiling ${source} for the crack text fuzz targets"
             VERBATIM)
         list(APPEND objects ${object})
@@ -52,8 +55,7 @@ if(CREVASSE_FUZZ AND CREVASSE_HAVE_LIBFUZZER)
             OUTPUT ${binary}
             COMMAND ${CREVASSE_FUZZ_CXX} -std=c++17 -O1 -g -fsanitize=fuzzer ${sanitize} -DCREVASSE_FUZZ_TEXT=${format}
                     ${includeFlags} ${fuzzSourceDir}/fuzzCrackText.cpp ${objects} -lgmp -lmpfr -o ${binary}
-            DEPENDS ${fuzzSourceDir}/fuzzCrackText.cpp ${objects}
-            IMPLICIT_DEPENDS CXX ${fuzzSourceDir}/fuzzCrackText.cpp
+            DEPENDS ${fuzzSourceDir}/fuzzCrackText.cpp ${objects} ${libraryHeaders}
             COMMENT "Building libFuzzer target fuzz${format}"
             VERBATIM)
         list(APPEND textFuzzers ${binary})
