@@ -261,9 +261,10 @@ void Foam::functionObjects::surfaceCracks::checkNoFrameCutShort
             FatalIOError
             (
                 FUNCTION_NAME, __FILE__, __LINE__, outputDir_/sub
-            )   << "Cannot continue the cracks: the frame of time " << sub
+            )   << "Cannot continue the cracks: the frame of time "
+                << sub.c_str()  // unquoted, as in the other restart messages
                 << " has no cracks.state (the run stopped while writing it)"
-                << nl << "    remove the time folder " << sub
+                << nl << "    remove the time folder " << sub.c_str()
                 << " (restart from the time before it), or set"
                 << " 'restart false;' in the function object to start"
                 << " without cracks"
