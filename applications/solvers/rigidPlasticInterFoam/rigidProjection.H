@@ -13,7 +13,9 @@
 //    bodies, so the tolerance of the pRigid solve measures the projection);
 //    pRigid is zero in the rigid cells, where p_rgh is fixed and in one cell
 //    of every closed pocket; its solver is the entry 'pRigid' of
-//    system/fvSolution (required with rigidity active: rigidRegions::read);
+//    system/fvSolution (required with rigidity active: rigidRegions::read),
+//    and it stops once it leaves no more divergence than the pressure
+//    solve did (rigidRegions::potentialControls, docs/sand.md);
 // 3. phi -= flux(pRigid), U -= reconstruct(flux(pRigid)), and rigid motion
 //    in the bodies' cells.
 if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
@@ -21,6 +23,8 @@ if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
     const rigidRegions& rigidity = rheology.rigidity();
 
     const volScalarField divPressureSolve(fvc::div(phi));
+    const scalar pressureDivergence =
+        gSum(mag(divPressureSolve.primitiveField())*mesh.V());
 
     const surfaceScalarField open(rigidity.rigidFluxes(phi));
 
@@ -37,7 +41,7 @@ if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
         fvm::laplacian(open, pRigid) == fvc::div(phi) - divPressureSolve
     );
     rigidity.fixPotential(pRigidEqn);
-    pRigidEqn.solve(mesh.solver("pRigid"));
+    pRigidEqn.solve(rigidity.potentialControls(pRigidEqn, pressureDivergence));
 
     const surfaceScalarField correction(pRigidEqn.flux());
     phi -= correction;

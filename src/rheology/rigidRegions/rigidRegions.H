@@ -236,6 +236,21 @@ public:
         //- Zero in the rigid cells and in one cell of each closed pocket
         void fixPotential(fvScalarMatrix& eqn) const;
 
+        //- The solver controls of the potential equation eqn (after
+        //  fixPotential, solved from zero): those of fvSolution's 'pRigid'
+        //  with relTol raised so that the solve stops once the divergence it
+        //  leaves is no more than pressureDivergence, what the pressure
+        //  solve left (sum of |div(phi)| V), at most maxPotentialRelTol
+        dictionary potentialControls
+        (
+            const fvScalarMatrix& eqn,
+            const scalar pressureDivergence
+        ) const;
+
+        //- The largest relTol of potentialControls: the projection always
+        //  takes out nine tenths of the divergence the rigid fluxes add
+        static constexpr scalar maxPotentialRelTol = 0.1;
+
         void setRigidVelocity(volVectorField& U) const;
 };
 

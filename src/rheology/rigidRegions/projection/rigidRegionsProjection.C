@@ -16,7 +16,9 @@ Description
        in the rigid cells, where p_rgh is fixed (potentialTypes) and in one
        cell of every pocket of other cells closed all round (fixPotential);
        its solver is the entry 'pRigid' of fvSolution, which a case with
-       rigidity active must have (checkPotentialSolver);
+       rigidity active must have (checkPotentialSolver), solved until it
+       leaves no more divergence than the pressure solve did
+       (potentialControls);
     3. after phi -= flux(pRigid), U -= reconstruct(flux(pRigid)), the
        bodies' cells get their rigid velocity (setRigidVelocity).
 
@@ -225,6 +227,39 @@ void Foam::rigidRegions::fixPotential(fvScalarMatrix& eqn) const
     }
     fixedCells.setSize(nFixed);
     eqn.setValues(fixedCells, scalarField(nFixed, Zero));
+}
+
+
+Foam::dictionary Foam::rigidRegions::potentialControls
+(
+    const fvScalarMatrix& eqn,
+    const scalar pressureDivergence
+) const
+{
+    // From zero, OpenFOAM's normalised residual starts at 1 and is
+    // sum|b - A x|/sum|b|: the divergence left over that of the rigid
+    // fluxes (sum|b|). Reducing it further than the pressure solve reduced
+    // its own divergence buys nothing the flux keeps: the flux then still
+    // has the pressure solve's error, and the potential solve, with
+    // p_rghFinal's tolerance, cost as much as the pressure solve itself
+    // (docs/scaling.md)
+    dictionary controls(mesh_.solverDict("pRigid"));
+    const scalar rigidDivergence = gSum(mag(eqn.source()));
+    if (rigidDivergence > 0)
+    {
+        const scalar relTol =
+            min
+            (
+                max
+                (
+                    controls.lookupOrDefault<scalar>("relTol", 0),
+                    pressureDivergence/rigidDivergence
+                ),
+                maxPotentialRelTol
+            );
+        controls.set("relTol", relTol);
+    }
+    return controls;
 }
 
 
