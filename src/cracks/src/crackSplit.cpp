@@ -175,13 +175,19 @@ int CrackSplit::insertOnEdge(int a, int b, double lambda, std::vector<int>& touc
 
     // The mesh splits first; each parent's frame and stresses are still its own until
     // CrackStress updates its children.
+    std::vector<int> opposite;
     for (const auto& [t, t2] : mesh_.splitEdge(a, b, q)) {
         parent_.push_back(parent_[t]);
         stress_.splitElement(mesh_, t, t2);
         // t = (e0, q, o), t2 = (q, e1, o)
         touched.insert(touched.end(), {mesh_.triangles[t][0], mesh_.triangles[t2][1], mesh_.triangles[t][2], q});
+        opposite.push_back(mesh_.triangles[t][2]);
     }
     stress_.setResponse(mesh_, q, variation);
+    // A corner that had one triangle (no response: it could not fail) has two now; its
+    // response is that of its new star, or its threshold would stay zero
+    for (int o : opposite)
+        if (!stress_.hasResponse(o)) stress_.setResponse(mesh_, o, stress_.variation(o));
     return q;
 }
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace crevasse::cracks {
@@ -231,6 +232,8 @@ void CrackStress::setResponse(const EditableMesh& mesh, int v, double variation)
     // in toughness units and a lower bound in physical ones.
     toughness_[v] = params_.tensileStrength > 0.0 ? params_.tensileStrength * least * variation
                                                   : params_.toughness * variation;
+    // No response (fewer than two triangles, no area): no stress scales to a strength here
+    if (!hasResponse(v)) toughness_[v] = std::numeric_limits<double>::infinity();
 }
 
 void CrackStress::copyResponse(int from) {
@@ -247,6 +250,7 @@ void CrackStress::copyResponse(int from) {
 
 double CrackStress::threshold(int v, const Vec3& direction) const {
     if (!(params_.tensileStrength > 0.0)) return toughness_[v];
+    if (!hasResponse(v)) return std::numeric_limits<double>::infinity();
     const Vec3& axis = responseAxis_[v];
     const Vec3 other = responseNormal_[v].cross(axis);
     double angle = std::atan2(direction.dot(other), direction.dot(axis));

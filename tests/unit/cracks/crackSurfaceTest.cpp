@@ -765,3 +765,34 @@ TEST(CrackGrowth, RunStopsWhenNothingChangesAndTheResultIsTheSame) {
     for (int i = 0; i < relaxed.statistics().iterations; ++i) relaxedByHand.iterate();
     expectSameState(relaxed, relaxedByHand);
 }
+
+// A corner of the open surface with a single triangle gains a second one when the edge
+// across from it is split. Its strength response r(d) (v+ under a unit stress), computed
+// with the one triangle, was zero, so its threshold sigma_t r(d) was zero and the queue's
+// v+/tau divided by zero: SIGFPE under OpenFOAM's floating-point traps (FOAM_SIGFPE, the
+// function object and foamSurfaceCracks; the 10^6-cell glacier's third frame), an infinite
+// priority without them. Runs with the traps on, in a child process, on open grids cracked
+// far past their strength (negative control: before the response was recomputed, seeds
+// of these grids died of SIGFPE).
+TEST(CrackGrowthDeathTest, PhysicalUnitsNeverDivideByAZeroThreshold) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+        CrackParameters p;
+        p.tensileStrength = 0.2;  // Pa, against an isotropic 1 Pa: every node fails
+        p.stress.magnitude = 1.0;
+        p.stressShadow = seed % 2 ? 0.1 : 0.0;
+        p.iterations = 60;
+        p.splitsPerIteration = 8;
+        p.seed = seed;
+        const TriangleMesh input = jitteredGrid(12, 1.0, 0.3, 200 + seed, true);
+        EXPECT_EXIT(
+            {
+                feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+                CrackSurface cs(input, p);
+                cs.run();
+                std::exit(cs.triangleCount() > int(input.triangles.size()) ? 0 : 2);
+            },
+            ::testing::ExitedWithCode(0), "")
+            << "seed " << seed;
+    }
+}

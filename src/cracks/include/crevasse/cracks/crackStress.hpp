@@ -70,6 +70,10 @@ public:
     void copyResponse(int from);  // a copy of node `from` appended
     double toughness(int v) const { return toughness_[v]; }
     double spacing(int v) const { return spacing_[v]; }
+    double variation(int v) const { return variation_[v]; }
+    // Physical units: whether node v responds to a stress (its star had two triangles with
+    // area when its response was set); a node that does not cannot fail (threshold infinite).
+    bool hasResponse(int v) const { return !(params_.tensileStrength > 0.0) || spacing_[v] > 0.0; }
     double threshold(int v, const Vec3& direction) const;
 
     // Failure: zeta at node v, without and with a tip's boost, and at every node.
