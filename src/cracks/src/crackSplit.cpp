@@ -31,6 +31,15 @@ void CarriedPointFields::appendCopy(int v) {
     }
 }
 
+Vec3 CarriedPointFields::vectorAt(const std::string& name, int v, const Vec3& fallback) const {
+    for (std::size_t f = 0; f < names.size(); ++f)
+        if (names[f] == name && kinds[f] == FieldKind::vector) {
+            const double* x = &values[f][std::size_t(v) * 3];
+            return Vec3(x[0], x[1], x[2]);
+        }
+    return fallback;
+}
+
 CrackSplit::Fan CrackSplit::orderedFan(int v) const {
     Fan fan;
     const auto& ts = mesh_.pointTriangles[v];
@@ -170,8 +179,9 @@ bool CrackSplit::splitIsSound(int a, int b, double lambda) const {
 int CrackSplit::insertOnEdge(int a, int b, double lambda, std::vector<int>& touched) {
     const int q = mesh_.addPoint((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
     origin_.push_back(q);
-    const double variation = stress_.drawVariation((1.0 - lambda) * mesh_.points[a] + lambda * mesh_.points[b]);
     fields_.appendInterpolated(a, b, lambda);
+    // The new node's material point lies between those of a and b.
+    const double variation = stress_.drawVariation(fields_.vectorAt(kReferencePositionField, q, mesh_.points[q]));
 
     // The mesh splits first; each parent's frame and stresses are still its own until
     // CrackStress updates its children.

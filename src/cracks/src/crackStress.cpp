@@ -23,8 +23,15 @@ using namespace detail;
 CrackStress::CrackStress(const EditableMesh& mesh, const TriangleMesh& input, const CrackParameters& params)
     : params_(params), rng_(params.seed) {
     const int nP = int(mesh.points.size()), nT = int(mesh.triangles.size());
+    // The toughness variation of each node at its material point's reference position.
+    const auto reference = input.pointData.find(kReferencePositionField);
+    const bool hasReference = reference != input.pointData.end() && reference->second.kind == FieldKind::vector &&
+                              reference->second.values.size() == std::size_t(nP) * 3;
     std::vector<double> variation(nP);
-    for (int v = 0; v < nP; ++v) variation[v] = drawVariation(mesh.points[v]);
+    for (int v = 0; v < nP; ++v) {
+        const double* X = hasReference ? &reference->second.values[std::size_t(v) * 3] : nullptr;
+        variation[v] = drawVariation(X ? Vec3(X[0], X[1], X[2]) : mesh.points[v]);
+    }
 
     // kappa_avg from the input triangles (3.16), then every operator is clamped to it. The
     // mean is taken over kappa_i capped at clampFactor x their median, so that a few slivers
@@ -72,26 +79,26 @@ double latticeUniform(std::uint64_t seed, long long i, long long j, long long k)
 
 }  // namespace
 
-double CrackStress::drawVariation(const Vec3& x) {
-    double u;
-    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) {
-        // Physical units: the strength's scatter is a field of the material, not of the mesh
-        // nodes (a node per draw would make the weakest node of a finer mesh weaker): uniform
-        // values on a lattice of spacing L, trilinearly interpolated at the node.
-        const double h = params_.stressShadow;
-        const Vec3 g = x / h;
-        const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
-        const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
-        u = 0.0;
-        for (int a = 0; a < 2; ++a)
-            for (int b = 0; b < 2; ++b)
-                for (int c = 0; c < 2; ++c)
-                    u += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) *
-                         latticeUniform(params_.seed, i + a, j + b, k + c);
-    } else {
-        u = uniform01(rng_);
-    }
-    return 1.0 + params_.toughnessVariation * (2.0 * u - 1.0);
+double materialVariation(const CrackParameters& params, const Vec3& referencePosition) {
+    // The strength's scatter is a field of the material, not of the mesh nodes (a node per
+    // draw would make the weakest node of a finer mesh weaker): uniform values on a lattice
+    // of spacing L, trilinearly interpolated at the material point.
+    const double h = params.stressShadow;
+    const Vec3 g = referencePosition / h;
+    const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
+    const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
+    double u = 0.0;
+    for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+            for (int c = 0; c < 2; ++c)
+                u += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) *
+                     latticeUniform(params.seed, i + a, j + b, k + c);
+    return 1.0 + params.toughnessVariation * (2.0 * u - 1.0);
+}
+
+double CrackStress::drawVariation(const Vec3& referencePosition) {
+    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) return materialVariation(params_, referencePosition);
+    return 1.0 + params_.toughnessVariation * (2.0 * uniform01(rng_) - 1.0);
 }
 
 void CrackStress::setInitialStress(const EditableMesh& mesh, const TriangleMesh& input) {

@@ -228,6 +228,7 @@ struct CrackTracker::Impl {
     std::vector<Vec3> normal;      // surface normal at cracks.points, in its frame
     std::vector<CrackOpening> opening;  // at cracks.points, in its frame
     double advectedTime = 0;
+    MaterialSurface surface;       // the last frame's re-tiled surface, at time
 };
 
 CrackTracker::CrackTracker(const TrackerOptions& options) : impl_(new Impl) { impl_->settings = options; }
@@ -274,6 +275,7 @@ void CrackTracker::clearState() {
     impl_->velocity.clear();
     impl_->normal.clear();
     impl_->opening.clear();
+    impl_->surface = MaterialSurface();
 }
 
 std::string CrackTracker::describeSettings() const {
@@ -294,42 +296,132 @@ std::string CrackTracker::describeSettings() const {
 
 namespace {
 
+// Seconds per phase of a frame, for the log.
+class PhaseClock {
+public:
+    explicit PhaseClock(FrameStatistics& stats) : stats_(stats), last_(std::chrono::steady_clock::now()) {}
+    void lap(const char* phase) {
+        const auto now = std::chrono::steady_clock::now();
+        stats_.seconds.emplace_back(phase, std::chrono::duration<double>(now - last_).count());
+        last_ = now;
+    }
+
+private:
+    FrameStatistics& stats_;
+    std::chrono::steady_clock::time_point last_;
+};
+
 // Where the tracked crack points go on the new surface.
 struct AdvectedCracks {
     RetileOptions retile;           // the frame's re-tiling with the crack points fixed
     std::vector<int> fixedOfPoint;  // fixed point of each crack point, -1 if lost
 };
 
-// 1. The crack points moved with the surface velocity from `from` to `time` (Heun's
-// method) and projected onto the new surface; those with no surface under them are lost.
+// One point of the previous frame moved with the surface velocity over dt (Heun's method)
+// and projected onto the new surface; lost when it has no surface under it.
+struct AdvectedPoint {
+    Vec3 position;
+    bool lost;
+};
+AdvectedPoint advectPoint(const Vec3& x, const Vec3& uOld, double dt, const SurfaceDistance& onSurface,
+                          const TriangleMesh& surface, const std::string& velocityField, double lostDistance) {
+    int t = -1;
+    const Vec3 predicted = onSurface.closestPoint(x + dt * uOld, &t);
+    const Vec3 uNew = sampleVector(surface, velocityField, t, predicted);
+    const Vec3 moved = x + 0.5 * dt * (uOld + uNew);
+    const Vec3 projected = onSurface.closestPoint(moved, &t);
+    // Lost only where the surface is farther than the advection can be wrong: the
+    // distance allowed grows by the Euler-Heun difference, the step's error estimate.
+    const double advectionError = (moved - (x + dt * uOld)).norm();
+    return {projected, (projected - moved).norm() > lostDistance + advectionError};
+}
+
+// 1. The crack points moved with the surface velocity from `from` to `time` and projected
+// onto the new surface; those with no surface under them are lost.
 AdvectedCracks advectCrackPoints(const CrackSet& cracks, const std::vector<Vec3>& velocity, double dt,
-                                 const TriangleMesh& surface, const TrackerOptions& s, double lostDistance,
-                                 FrameStatistics& stats) {
+                                 const TriangleMesh& surface, const SurfaceDistance& onSurface,
+                                 const TrackerOptions& s, double lostDistance, FrameStatistics& stats) {
     AdvectedCracks advected{s.retile, std::vector<int>(cracks.points.size(), -1)};
-    const SurfaceDistance onSurface(surface);
     for (std::size_t i = 0; i < cracks.points.size(); ++i) {
-        const Vec3& x = cracks.points[i];
-        const Vec3& uOld = velocity[i];
-        int t = -1;
-        const Vec3 predicted = onSurface.closestPoint(x + dt * uOld, &t);
-        const Vec3 uNew = sampleVector(surface, s.velocityField, t, predicted);
-        const Vec3 moved = x + 0.5 * dt * (uOld + uNew);
-        const Vec3 projected = onSurface.closestPoint(moved, &t);
-        // Lost only where the surface is farther than the advection can be wrong: the
-        // distance allowed grows by the Euler-Heun difference, the step's error estimate.
-        const double advectionError = (moved - (x + dt * uOld)).norm();
-        if ((projected - moved).norm() > lostDistance + advectionError) {
+        const AdvectedPoint p =
+            advectPoint(cracks.points[i], velocity[i], dt, onSurface, surface, s.velocityField, lostDistance);
+        if (p.lost) {
             ++stats.lostPoints;
             continue;
         }
         advected.fixedOfPoint[i] = int(advected.retile.fixedPoints.size());
-        advected.retile.fixedPoints.push_back(projected);
+        advected.retile.fixedPoints.push_back(p.position);
     }
     for (const CrackSet::Edge& e : cracks.edges) {
         const int a = advected.fixedOfPoint[e.a], b = advected.fixedOfPoint[e.b];
         if (a >= 0 && b >= 0) advected.retile.fixedEdges.push_back({a, b});
     }
     return advected;
+}
+
+// The previous frame's surface moved with the flow onto the new one as the crack points are
+// (advectPoint, over the frame interval dt), its vertices with their reference positions
+// (point field kReferencePositionField); a triangle with a lost corner is left out.
+TriangleMesh advectMaterialSurface(const MaterialSurface& previous, double dt, const TriangleMesh& surface,
+                                   const SurfaceDistance& onSurface, const TrackerOptions& s, double lostDistance) {
+    TriangleMesh moved;
+    if (previous.triangles.empty()) return moved;
+    std::vector<char> lost(previous.points.size(), 0);
+    moved.points.resize(previous.points.size());
+    for (std::size_t i = 0; i < previous.points.size(); ++i) {
+        const AdvectedPoint p =
+            advectPoint(previous.points[i], previous.velocity[i], dt, onSurface, surface, s.velocityField, lostDistance);
+        moved.points[i] = p.position;
+        lost[i] = p.lost;
+    }
+    for (const Triangle& t : previous.triangles)
+        if (!lost[t[0]] && !lost[t[1]] && !lost[t[2]]) moved.triangles.push_back(t);
+    if (moved.triangles.empty()) return TriangleMesh();
+    Field reference = makeField(FieldKind::vector, previous.reference.size());
+    for (std::size_t i = 0; i < previous.reference.size(); ++i)
+        for (int k = 0; k < 3; ++k) reference.values[3 * i + k] = previous.reference[i][k];
+    moved.pointData[cracks::kReferencePositionField] = std::move(reference);
+    return moved;
+}
+
+// The reference position of every vertex of the re-tiled surface: at the closest point p of
+// the moved previous surface within `reach`, X = X(p) + (x - p) (X interpolated on p's
+// triangle, continued with the identity, so that a rigid motion carries it exactly and a
+// still surface keeps X = x); X = x where there is no previous surface nearby.
+Field referencePositions(const TriangleMesh& retiled, const TriangleMesh& previous, double reach) {
+    Field field = makeField(FieldKind::vector, retiled.points.size());
+    std::unique_ptr<SurfaceDistance> onPrevious;
+    if (!previous.triangles.empty()) onPrevious = std::make_unique<SurfaceDistance>(previous);
+    for (std::size_t i = 0; i < retiled.points.size(); ++i) {
+        const Vec3& x = retiled.points[i];
+        Vec3 X = x;
+        if (onPrevious) {
+            int t = -1;
+            const Vec3 p = onPrevious->closestPoint(x, &t);
+            if (t >= 0 && (p - x).norm() <= reach)
+                X = sampleVector(previous, cracks::kReferencePositionField, t, p) + (x - p);
+        }
+        for (int k = 0; k < 3; ++k) field.values[3 * i + k] = X[k];
+    }
+    return field;
+}
+
+// The re-tiled surface of a frame as the material the next frame carries on.
+MaterialSurface materialSurface(const TriangleMesh& retiled, const std::string& velocityField) {
+    MaterialSurface m;
+    m.points = retiled.points;
+    m.triangles = retiled.triangles;
+    m.velocity.assign(m.points.size(), Vec3::Zero());
+    m.reference = m.points;
+    const auto u = retiled.pointData.find(velocityField);
+    if (u != retiled.pointData.end() && u->second.kind == FieldKind::vector && u->second.values.size() == 3 * m.points.size())
+        for (std::size_t i = 0; i < m.points.size(); ++i)
+            m.velocity[i] = Vec3(u->second.values[3 * i], u->second.values[3 * i + 1], u->second.values[3 * i + 2]);
+    const auto X = retiled.pointData.find(cracks::kReferencePositionField);
+    if (X != retiled.pointData.end() && X->second.values.size() == 3 * m.points.size())
+        for (std::size_t i = 0; i < m.points.size(); ++i)
+            m.reference[i] = Vec3(X->second.values[3 * i], X->second.values[3 * i + 1], X->second.values[3 * i + 2]);
+    return m;
 }
 
 // The tracked crack set on the re-tiled mesh: points numbered as they are first used,
@@ -443,7 +535,12 @@ void outputFrame(const cracks::CrackSurface& cut, const CrackSet& cracks, const 
     cracks::CrackOutputOptions options;
     options.openWidth = openWidth;
     options.pointWidth = cutPointWidths(cut, cracks, opening);
-    const TriangleMesh output = cracks::crackOutputMesh(cut, options);
+    TriangleMesh output = cracks::crackOutputMesh(cut, options);
+    // Each node's share of the toughness variation (a field of its material point in
+    // physical units with a shadow).
+    Field factor = makeField(FieldKind::scalar, output.points.size());
+    for (std::size_t v = 0; v < output.points.size(); ++v) factor.values[v] = cut.toughnessFactor(int(v));
+    output.pointData["toughnessFactor"] = std::move(factor);
     if (!output.lines.empty()) {
         const cracks::CrackNetworkStatistics network = cracks::crackStatistics(output);
         FrameStatistics& stats = frame.statistics;
@@ -479,6 +576,7 @@ void CrackTracker::dropAllCracks(double time) {
     m.velocity.clear();
     m.normal.clear();
     m.opening.clear();
+    m.surface = MaterialSurface();
     m.hasState = true;
     m.time = m.advectedTime = time;
 }
@@ -497,6 +595,7 @@ void CrackTracker::keepState(const cracks::CrackSurface& cut, const TriangleMesh
             if (t >= 0) m.normal[i] = triangleNormal(retiled, t);
         }
     }
+    m.surface = materialSurface(retiled, m.settings.velocityField);
     m.hasState = true;
     m.time = m.advectedTime = time;
 }
@@ -507,12 +606,7 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     Frame frame;
     FrameStatistics& stats = frame.statistics;
     stats.time = time;
-    auto clock = std::chrono::steady_clock::now();
-    auto lap = [&](const char* phase) {
-        const auto now = std::chrono::steady_clock::now();
-        stats.seconds.emplace_back(phase, std::chrono::duration<double>(now - clock).count());
-        clock = now;
-    };
+    PhaseClock clock(stats);
 
     if (m.hasState && !(time > m.time))
         throw TrackerError("frame time " + std::to_string(time) + " is not after the previous frame's (" +
@@ -530,19 +624,26 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
     const TriangleMesh previousLines = m.hasState ? crackLines(m.cracks, m.velocity) : TriangleMesh{};
     const bool hadState = m.hasState;
     const double previousTime = m.advectedTime;
-    const double previousFrameTime = m.time;
+    const double frameDt = m.hasState ? time - m.time : 0.0;
 
-    // 1. Advect the crack points and project them onto the new surface.
+    // 1. Advect the crack points and project them onto the new surface; the previous
+    // surface with its material points the same way, over the frame interval.
     const double dt = m.hasState ? time - m.advectedTime : 0.0;
+    const double lostDistance = s.lostDistance * stats.expectedEdgeLength;
+    const SurfaceDistance onSurface(surface);
     const AdvectedCracks advected =
-        advectCrackPoints(m.cracks, m.velocity, dt, surface, s, s.lostDistance * stats.expectedEdgeLength, stats);
-    lap("advect");
+        advectCrackPoints(m.cracks, m.velocity, dt, surface, onSurface, s, lostDistance, stats);
+    const TriangleMesh previousSurface = advectMaterialSurface(m.surface, frameDt, surface, onSurface, s, lostDistance);
+    clock.lap("advect");
 
-    // 2. Re-tile with the crack points fixed; lost crack edges restored by flips.
-    const RetileResult retiled = retileSurface(surface, advected.retile);
+    // 2. Re-tile with the crack points fixed; lost crack edges restored by flips. Each
+    // vertex takes its material point's reference position from the previous surface.
+    RetileResult retiled = retileSurface(surface, advected.retile);
     stats.vertices = int(retiled.mesh.points.size());
     stats.restoredEdges = retiled.restoredFixedEdges;
-    lap("retile");
+    retiled.mesh.pointData[cracks::kReferencePositionField] =
+        referencePositions(retiled.mesh, previousSurface, lostDistance);
+    clock.lap("retile");
 
     // 3. Reopen the tracked cracks, at the vertices the fixed points became.
     cracks::CrackSurface cut(retiled.mesh, s.cracks);
@@ -550,17 +651,16 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
         const CrackSet reopen = ReopenedCracks(m.cracks, retiled, advected.fixedOfPoint).build(stats);
         cut.applyCrackSet(reopen, 1e-9 * boundingBoxDiagonal(retiled.mesh));
     }
-    lap("reopen");
+    clock.lap("reopen");
 
     // 4. Grow with this frame's stress.
     cut.run();
     stats.splits = cut.statistics().splits;
-    lap("grow");
+    clock.lap("grow");
 
     // The state for the next frame: the crack set, the velocity at its points and their
     // opening, integrated over the frame; cracks shut under compression long enough heal.
     const std::map<PointKey, CrackOpening> carried = carriedOpening(m.opening, retiled, advected.fixedOfPoint);
-    const double frameDt = hadState ? time - previousFrameTime : 0.0;
     keepState(cut, retiled.mesh, time);
     m.opening = openingOf(m.cracks, m.normal, retiled.mesh, s.velocityField, stats.expectedEdgeLength, carried, frameDt);
     widthStatistics(m.cracks, m.opening, stats);
@@ -577,24 +677,27 @@ Frame CrackTracker::advance(const TriangleMesh& surface, double time) {
         stats.recall = match.recall;
         stats.precision = match.precision;
     }
-    lap("output");
+    clock.lap("output");
     return frame;
 }
 
 // State file:
-//   crevasseCrackTracker 1
+//   crevasseCrackTracker 3
 //   time T              of the frame
 //   advectedTime T      of the crack points' positions (moveCrackPoints)
 //   velocities N        then N lines "ux uy uz", one per crack point
 //   normals N           then N lines "nx ny nz": the surface normal there
 //   openings N          then N lines "width lipDistance rate closedTime" (CrackOpening)
+//   surface P T         then P lines "x y z ux uy uz Xx Xy Xz" (the re-tiled surface's
+//                       points: position, velocity, reference position) and T lines "a b c"
 //   crackSet            the rest is the crack set (crevasse/cracks/output.hpp)
-// Version 1 files (before openings) load with every crack shut.
+// Version 1 files (before openings) load with every crack shut; version 1 and 2 files
+// (before the surface) with no surface: the next frame's material points start at X = x.
 void CrackTracker::saveState(const std::string& path) const {
     const Impl& m = *impl_;
     std::ostringstream os;
     os << std::setprecision(17);
-    os << "crevasseCrackTracker 2\n";
+    os << "crevasseCrackTracker 3\n";
     os << "time " << m.time << "\n";
     os << "advectedTime " << m.advectedTime << "\n";
     os << "velocities " << m.velocity.size() << "\n";
@@ -607,6 +710,14 @@ void CrackTracker::saveState(const std::string& path) const {
     os << "openings " << opening.size() << "\n";
     for (const CrackOpening& o : opening)
         os << o.width << ' ' << o.lipDistance << ' ' << o.rate << ' ' << o.closedTime << "\n";
+    const MaterialSurface& surface = m.surface;
+    os << "surface " << surface.points.size() << ' ' << surface.triangles.size() << "\n";
+    for (std::size_t i = 0; i < surface.points.size(); ++i) {
+        const Vec3 &x = surface.points[i], &u = surface.velocity[i], &X = surface.reference[i];
+        os << x.x() << ' ' << x.y() << ' ' << x.z() << ' ' << u.x() << ' ' << u.y() << ' ' << u.z() << ' ' << X.x()
+           << ' ' << X.y() << ' ' << X.z() << "\n";
+    }
+    for (const Triangle& t : surface.triangles) os << t[0] << ' ' << t[1] << ' ' << t[2] << "\n";
     os << "crackSet\n" << cracks::formatCrackSet(m.cracks);
     try {
         writeFileAtomically(path, os.str());
@@ -627,6 +738,7 @@ void CrackTracker::loadState(const std::string& path) {
     impl_->velocity = std::move(state.velocity);
     impl_->normal = std::move(state.normal);
     impl_->opening = std::move(state.opening);
+    impl_->surface = std::move(state.surface);
     impl_->time = state.time;
     impl_->advectedTime = state.advectedTime;
     impl_->hasState = true;

@@ -1,6 +1,7 @@
 add_executable(trackingTests
     crackTrackerTest.cpp
     crackPhysicsTest.cpp
+    materialPointTest.cpp
 )
 target_link_libraries(trackingTests PRIVATE crevasseTracking crevasseCracks crevasseRetile crevasseTestSupport GTest::gtest_main)
 gtest_discover_tests(trackingTests DISCOVERY_TIMEOUT 60)

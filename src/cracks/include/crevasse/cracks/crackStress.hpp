@@ -16,8 +16,8 @@
 //
 // Randomness: only the per-node toughness variation tau_i = tau (1 + v (2u - 1)), drawn
 // with mt19937_64(seed) for the input nodes in order and then for each inserted node (in
-// physical units a lattice field of the material instead); it breaks the symmetry of
-// regular meshes.
+// physical units with a shadow a lattice field of the material instead, evaluated at the
+// node's reference position X: materialVariation); it breaks the symmetry of regular meshes.
 //
 // Code: set-up, element splits, node responses, separation and relaxation in
 // crackStress.cpp, the stress shadow in crackShadow.cpp.
@@ -43,6 +43,16 @@ struct CrackInputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The input's point field of the material points' reference positions X (where each was
+// when the surface was first seen; the crack tracker carries it from frame to frame). In
+// physical units with a shadow the toughness variation is a field of X, so a node's
+// strength goes with the material; without the field X is the node's position.
+inline const char* const kReferencePositionField = "referencePosition";
+
+// 1 + v (2u(X) - 1) in physical units with a shadow (tensileStrength > 0, stressShadow L > 0):
+// u uniform values of the seed on a lattice of spacing L, trilinear at the reference position X.
+double materialVariation(const CrackParameters& params, const Vec3& referencePosition);
+
 class CrackStress {
 public:
     CrackStress() = default;
@@ -63,12 +73,15 @@ public:
     void splitElement(const EditableMesh& mesh, int t, int t2);
 
     // Nodes.
-    double drawVariation(const Vec3& x);  // 1 + v (2u - 1) for a new node at x
+    // 1 + v (2u - 1) for a new node of reference position X (materialVariation in physical
+    // units with a shadow, else the next seeded draw).
+    double drawVariation(const Vec3& referencePosition);
     // v+ of node v under a unit uniaxial stress along its kResponseDirections tangent
     // directions (its star in `mesh` as it is now); sets its response, spacing, toughness.
     void setResponse(const EditableMesh& mesh, int v, double variation);
     void copyResponse(int from);  // a copy of node `from` appended
     double toughness(int v) const { return toughness_[v]; }
+    double toughnessFactor(int v) const { return variation_[v]; }  // 1 + v (2u - 1)
     double spacing(int v) const { return spacing_[v]; }
     double threshold(int v, const Vec3& direction) const;
 

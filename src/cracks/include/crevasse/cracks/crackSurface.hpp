@@ -65,6 +65,8 @@ struct CarriedPointFields {
     std::vector<std::vector<double>> values;  // per field, components per point
     void appendInterpolated(int a, int b, double lambda);  // (1 - lambda) a + lambda b
     void appendCopy(int v);
+    // The vector field `name` at point v, `fallback` without such a field.
+    Vec3 vectorAt(const std::string& name, int v, const Vec3& fallback) const;
 };
 
 class CrackSplit;
@@ -105,6 +107,9 @@ public:
     // zeta at node v, with a tip's boost
     Mat3 separationTensor(int v) const { return stress_.separationTensor(mesh_, registry_, v); }
     double toughness(int v) const { return stress_.toughness(v); }
+    // 1 + v (2u - 1) of node v: its share of the toughness variation (in physical units
+    // with a shadow a field of its reference position, kReferencePositionField).
+    double toughnessFactor(int v) const { return stress_.toughnessFactor(v); }
     // h_i [m]: the v+ a unit uniaxial stress gives the node as it was made, averaged over
     // the stress directions in its tangent plane (about the mesh spacing); with
     // tensileStrength only (0 otherwise).

@@ -21,6 +21,13 @@
 //      (is not reopened in the next frame). The cut surface's lips are moved apart by the
 //      width (crackOutputMesh pointWidth).
 //
+// The material points go with the surface: the previous frame's re-tiled surface moves by
+// the Heun step of 1 (over the frame interval), and each vertex of the new re-tiled surface
+// takes its reference position X (where its material point was when the surface was first
+// seen) from it, X = X(p) + (x - p) at the closest point p, X = x where there is none
+// within lostDistance; in physical units with a shadow the toughness variation is a field
+// of X (docs/surfaceCracks.md, "Material points").
+//
 // The surface handed in is the free surface of the frame with the point field "U" (the
 // velocity; without it the cracks stay where they are) and the stress field. The tracker
 // only sees surfaces: OpenFOAM is on the other side (src/functionObjects/surfaceCracks).
@@ -83,8 +90,9 @@ struct FrameStatistics {
 };
 
 struct Frame {
-    // The cut surface: triangles, point fields U, crackDistance, crackTip, triangle fields
-    // of the input (stress) and crackStress.
+    // The cut surface: triangles, point fields U, crackDistance, crackTip, referencePosition
+    // (the material point's X), toughnessFactor, triangle fields of the input (stress) and
+    // crackStress.
     TriangleMesh surface;
     // The cracks as line cells (one per crack edge) on their own points: point field U,
     // line fields crackId, crackLength and crackWidth (the cut surface has the point
@@ -123,6 +131,7 @@ public:
     bool hasState() const;
     double stateTime() const;
     // Crack points, edges, tips, the velocity and the opening at the crack points of the last frame,
+    // and its re-tiled surface with the velocity and reference position at its vertices,
     // as text (written through a temporary file and renamed). loadState reads it back:
     // advancing from a loaded state gives the same frames as advancing without the break.
     void saveState(const std::string& path) const;
