@@ -552,6 +552,9 @@ void outputFrame(const cracks::CrackSurface& cut, const CrackSet& cracks, const 
     }
     frame.surface = surfacePart(output);
     frame.cracks = crackPart(output);
+    // The material's fields belong to the surface, not to the crack lines.
+    frame.cracks.pointData.erase(cracks::kReferencePositionField);
+    frame.cracks.pointData.erase("toughnessFactor");
 }
 
 // The length-weighted mean and the largest width of the crack edges.
