@@ -53,6 +53,33 @@ void Foam::rigidRegions::checkPotentialSolver() const
 }
 
 
+namespace
+{
+
+// The diagonal as the solver sees it: a cell open only through its boundary
+// faces (a processor face, a face where the potential is fixed) has an
+// equation too, but the matrix keeps those coefficients apart
+// (internalCoeffs) until the solve. Taking diag alone, such cells were
+// fixed and kept their divergence (on processor boundaries: in parallel only)
+Foam::scalarField diagonalWithBoundaries(const Foam::fvScalarMatrix& eqn)
+{
+    Foam::scalarField diag(eqn.diag());
+    const Foam::fvMesh& mesh = eqn.psi().mesh();
+    forAll(eqn.internalCoeffs(), patchi)
+    {
+        const Foam::labelUList& cells = mesh.boundary()[patchi].faceCells();
+        const Foam::scalarField& coeffs = eqn.internalCoeffs()[patchi];
+        forAll(cells, i)
+        {
+            diag[cells[i]] += coeffs[i];
+        }
+    }
+    return diag;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
 Foam::vector Foam::rigidRegions::faceVelocity
@@ -206,6 +233,8 @@ void Foam::rigidRegions::fixPotential(fvScalarMatrix& eqn) const
         fvc::surfaceSum(mesh_.magSf()*mesh_.deltaCoeffs())().primitiveField()
     );
     scalarField& diag = eqn.diag();
+    const scalarField fullDiag(diagonalWithBoundaries(eqn));
+
     labelList fixedCells(mesh_.nCells());
     label nFixed = 0;
     forAll(cellBody_, celli)
@@ -216,7 +245,7 @@ void Foam::rigidRegions::fixPotential(fvScalarMatrix& eqn) const
          && !anchored[regioni]
          && globalCells.toGlobal(celli) == firstCell[regioni];
 
-        if (cellBody_[celli] >= 0 || pocketAnchor || diag[celli] == 0)
+        if (cellBody_[celli] >= 0 || pocketAnchor || fullDiag[celli] == 0)
         {
             fixedCells[nFixed++] = celli;
             if (diag[celli] == 0)
