@@ -411,16 +411,19 @@ MaterialSurface materialSurface(const TriangleMesh& retiled, const std::string& 
     MaterialSurface m;
     m.points = retiled.points;
     m.triangles = retiled.triangles;
-    m.velocity.assign(m.points.size(), Vec3::Zero());
-    m.reference = m.points;
-    const auto u = retiled.pointData.find(velocityField);
-    if (u != retiled.pointData.end() && u->second.kind == FieldKind::vector && u->second.values.size() == 3 * m.points.size())
-        for (std::size_t i = 0; i < m.points.size(); ++i)
-            m.velocity[i] = Vec3(u->second.values[3 * i], u->second.values[3 * i + 1], u->second.values[3 * i + 2]);
-    const auto X = retiled.pointData.find(cracks::kReferencePositionField);
-    if (X != retiled.pointData.end() && X->second.values.size() == 3 * m.points.size())
-        for (std::size_t i = 0; i < m.points.size(); ++i)
-            m.reference[i] = Vec3(X->second.values[3 * i], X->second.values[3 * i + 1], X->second.values[3 * i + 2]);
+    // A vector point field of the surface, or `fallback` where it has none of that size
+    auto pointVectors = [&](const std::string& name, bool needsVectorKind, const std::vector<Vec3>& fallback) {
+        const auto f = retiled.pointData.find(name);
+        if (f == retiled.pointData.end() || (needsVectorKind && f->second.kind != FieldKind::vector) ||
+            f->second.values.size() != 3 * m.points.size())
+            return fallback;
+        std::vector<Vec3> values(m.points.size());
+        for (std::size_t i = 0; i < values.size(); ++i)
+            values[i] = Vec3(f->second.values[3 * i], f->second.values[3 * i + 1], f->second.values[3 * i + 2]);
+        return values;
+    };
+    m.velocity = pointVectors(velocityField, true, std::vector<Vec3>(m.points.size(), Vec3::Zero()));
+    m.reference = pointVectors(cracks::kReferencePositionField, false, m.points);
     return m;
 }
 
