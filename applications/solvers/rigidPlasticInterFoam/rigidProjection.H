@@ -43,7 +43,16 @@ if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
     rigidity.fixPotential(pRigidEqn);
     pRigidEqn.solve(rigidity.potentialControls(pRigidEqn, pressureDivergence));
 
-    const surfaceScalarField correction(pRigidEqn.flux());
+    // The flux of the Laplacian as assembled, not of the solved matrix:
+    // fixing a cell (setValues) zeroed its faces' coefficients in that
+    // matrix, so its flux left out the faces between a fixed and an open
+    // cell, whose equations held them (their divergence stayed), and on a
+    // processor face only the fixed cell's side did so (the two sides'
+    // fluxes differed and the dense phase's volume changed)
+    const surfaceScalarField correction
+    (
+        fvScalarMatrix(fvm::laplacian(open, pRigid)).flux()
+    );
     phi -= correction;
     U -= fvc::reconstruct(correction);
     rigidity.setRigidVelocity(U);

@@ -105,7 +105,8 @@ private:
         volVectorField spin_;
 
         //- The bodies, the body of each cell (-1 outside), the region of
-        //  every cell in the splitting that found them and their number
+        //  every cell in the potential equation's splitting (the bodies'
+        //  without the crack faces) and their number
         List<body> bodies_;
         labelList cellBody_;
         labelList cellRegion_;
@@ -124,11 +125,12 @@ private:
         //- Mark the rigid cells for the test stress
         void markRigidCells();
 
-        //- Between rigid and other cells, and the crack faces
+        //- The faces between rigid and other cells
         boolList blockedFaces() const;
 
         //- Connected components of the rigid cells: a body index per cell
-        //  (-1 outside); sets cellRegion_ and nRegions_
+        //  (-1 outside); sets cellRegion_ and nRegions_ (the potential's
+        //  regions)
         labelList findBodies(label& nBodies);
 
         //- U without the wall friction the momentum equation gave the

@@ -108,14 +108,6 @@ Foam::boolList Foam::rigidRegions::blockedFaces() const
         }
     }
 
-    // Cracks separate the material on their two sides
-    if (crackFaces_)
-    {
-        forAll(blocked, facei)
-        {
-            blocked[facei] = blocked[facei] || (*crackFaces_)[facei];
-        }
-    }
     return blocked;
 }
 
@@ -123,7 +115,26 @@ Foam::boolList Foam::rigidRegions::blockedFaces() const
 Foam::labelList Foam::rigidRegions::findBodies(label& nBodies)
 {
     const scalarField& rigid = rigid_.primitiveField();
-    const regionSplit regions(mesh_, blockedFaces());
+    const labelUList& own = mesh_.faceOwner();
+
+    // Cracks separate the material on their two sides; cracksSplit: one
+    // runs between two other cells
+    const boolList potentialBlocked(blockedFaces());
+    boolList blocked(potentialBlocked);
+    bool cracksSplit = false;
+    if (crackFaces_)
+    {
+        forAll(blocked, facei)
+        {
+            if ((*crackFaces_)[facei] && !blocked[facei])
+            {
+                blocked[facei] = true;
+                cracksSplit = cracksSplit || rigid[own[facei]] < 0.5;
+            }
+        }
+    }
+    reduce(cracksSplit, orOp<bool>());
+    const regionSplit regions(mesh_, blocked);
 
     // Regions holding rigid cells, compacted in region order
     boolList rigidRegion(regions.nRegions(), false);
@@ -155,8 +166,23 @@ Foam::labelList Foam::rigidRegions::findBodies(label& nBodies)
             cellBody[celli] = regionBody[regions[celli]];
         }
     }
-    cellRegion_ = regions;
-    nRegions_ = regions.nRegions();
+
+    // The regions of the potential equation (fixPotential): a crack face
+    // between two other cells is open to the potential, so its pockets are
+    // split without the cracks (with them, every side of a crack was a
+    // pocket of its own, and its anchor cell kept the divergence that the
+    // crack's faces carried)
+    if (cracksSplit)
+    {
+        const regionSplit potentialRegions(mesh_, potentialBlocked);
+        cellRegion_ = potentialRegions;
+        nRegions_ = potentialRegions.nRegions();
+    }
+    else
+    {
+        cellRegion_ = regions;
+        nRegions_ = regions.nRegions();
+    }
     return cellBody;
 }
 
