@@ -14,8 +14,9 @@
 //    pRigid is zero in the rigid cells, where p_rgh is fixed and in one cell
 //    of every closed pocket; its solver is the entry 'pRigid' of
 //    system/fvSolution (required with rigidity active: rigidRegions::read),
-//    and it stops once it leaves no more divergence than the pressure
-//    solve did (rigidRegions::potentialControls, docs/sand.md);
+//    it starts from the last step's potential (createRheology.H) and stops
+//    once it leaves no more divergence than the pressure solve did
+//    (rigidRegions::potentialControls, docs/sand.md);
 // 3. phi -= flux(pRigid), U -= reconstruct(flux(pRigid)), and rigid motion
 //    in the bodies' cells.
 if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
@@ -28,13 +29,7 @@ if (rheology.rigidity().active() && rheology.rigidity().nBodies() > 0)
 
     const surfaceScalarField open(rigidity.rigidFluxes(phi));
 
-    volScalarField pRigid
-    (
-        IOobject("pRigid", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimArea/dimTime, Zero),
-        rigidRegions::potentialTypes(p_rgh)
-    );
+    volScalarField& pRigid = pRigidPtr.ref();
 
     fvScalarMatrix pRigidEqn
     (

@@ -239,18 +239,19 @@ public:
         void fixPotential(fvScalarMatrix& eqn) const;
 
         //- The solver controls of the potential equation eqn (after
-        //  fixPotential, solved from zero): those of fvSolution's 'pRigid'
-        //  with relTol raised so that the solve stops once the divergence it
-        //  leaves is no more than pressureDivergence, what the pressure
-        //  solve left (sum of |div(phi)| V), at most maxPotentialRelTol
+        //  fixPotential, solved from the potential eqn holds): those of
+        //  fvSolution's 'pRigid' with relTol set so that the solve stops
+        //  once the divergence it leaves is no more than pressureDivergence,
+        //  what the pressure solve left (sum of |div(phi)| V), and at most
+        //  maxPotentialRelTol of the divergence the rigid fluxes added
         dictionary potentialControls
         (
             const fvScalarMatrix& eqn,
             const scalar pressureDivergence
         ) const;
 
-        //- The largest relTol of potentialControls: the projection always
-        //  takes out nine tenths of the divergence the rigid fluxes add
+        //- The projection always takes out at least nine tenths of the
+        //  divergence the rigid fluxes add (potentialControls)
         static constexpr scalar maxPotentialRelTol = 0.1;
 
         void setRigidVelocity(volVectorField& U) const;

@@ -265,28 +265,37 @@ Foam::dictionary Foam::rigidRegions::potentialControls
     const scalar pressureDivergence
 ) const
 {
-    // From zero, OpenFOAM's normalised residual starts at 1 and is
-    // sum|b - A x|/sum|b|: the divergence left over that of the rigid
-    // fluxes (sum|b|). Reducing it further than the pressure solve reduced
-    // its own divergence buys nothing the flux keeps: the flux then still
-    // has the pressure solve's error, and the potential solve, with
-    // p_rghFinal's tolerance, cost as much as the pressure solve itself
-    // (docs/scaling.md)
+    // The divergence the solve may leave, sum|b - A x|: no more than the
+    // pressure solve left of its own (reducing it further buys nothing the
+    // flux keeps: the flux then still has the pressure solve's error, and
+    // the potential solve, with p_rghFinal's tolerance, cost as much as
+    // the pressure solve itself, docs/scaling.md), nor more than
+    // maxPotentialRelTol of the divergence the rigid fluxes added, sum|b|.
+    // OpenFOAM's residuals are both normalised by the same factor, so the
+    // relTol that stops there is that over what the start leaves: the last
+    // step's potential, which leaves less than zero does once the bodies
+    // move steadily
     dictionary controls(mesh_.solverDict("pRigid"));
     const scalar rigidDivergence = gSum(mag(eqn.source()));
     if (rigidDivergence > 0)
     {
-        const scalar relTol =
+        const scalar target =
             min
             (
                 max
                 (
-                    controls.lookupOrDefault<scalar>("relTol", 0),
-                    pressureDivergence/rigidDivergence
+                    controls.lookupOrDefault<scalar>("relTol", 0)
+                   *rigidDivergence,
+                    pressureDivergence
                 ),
-                maxPotentialRelTol
+                maxPotentialRelTol*rigidDivergence
             );
-        controls.set("relTol", relTol);
+        const scalar startResidual = gSum(mag(eqn.residual()));
+        controls.set
+        (
+            "relTol",
+            startResidual > target ? target/startResidual : scalar(1)
+        );
     }
     return controls;
 }
