@@ -40,6 +40,9 @@ Dictionary keywords (the threshold is required, exactly one of the two; all othe
                          stress across its crack plane passes it, on any mesh spacing
   toughness 0.02;        or the raw threshold on v+ [N/m] (about stress x edge length)
   stressShadow 0.05;     L [m]: a crack relieves the traction across it as exp(-x/L)
+  flawSpacing 0.05;      [m], with tensileStrength: the correlation length of the strength's
+                         scatter (toughnessVariation), a field of the material; default
+                         stressShadow, one of the two required when toughnessVariation > 0
   stress { type isotropic; magnitude 1; }            sigma = c I
   stress { type directional; direction (1 0 0); magnitude 1; }   cracks orthogonal to d
   stress { type field; field stress; scale 1; }      the input's per-triangle symmTensor

@@ -82,9 +82,11 @@ double latticeUniform(std::uint64_t seed, long long i, long long j, long long k)
 
 double materialVariation(const CrackParameters& params, const Vec3& referencePosition) {
     // The strength's scatter is a field of the material, not of the mesh nodes (a node per
-    // draw would make the weakest node of a finer mesh weaker): uniform values on a lattice
-    // of spacing L, trilinearly interpolated at the material point.
-    const double h = params.stressShadow;
+    // draw would make the weakest node of a finer mesh weaker, and a node re-tiled in the
+    // next frame would draw anew): uniform values on a lattice of spacing flawSpacing (or
+    // stressShadow), trilinearly interpolated at the material point.
+    const double h = strengthFieldSpacing(params);
+    if (!(h > 0.0)) return 1.0;  // no length: only allowed without scatter (validate)
     const Vec3 g = referencePosition / h;
     const long long i = (long long)std::floor(g.x()), j = (long long)std::floor(g.y()), k = (long long)std::floor(g.z());
     const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
@@ -98,7 +100,7 @@ double materialVariation(const CrackParameters& params, const Vec3& referencePos
 }
 
 double CrackStress::drawVariation(const Vec3& referencePosition) {
-    if (params_.tensileStrength > 0.0 && params_.stressShadow > 0.0) return materialVariation(params_, referencePosition);
+    if (params_.tensileStrength > 0.0) return materialVariation(params_, referencePosition);
     return 1.0 + params_.toughnessVariation * (2.0 * uniform01(rng_) - 1.0);
 }
 

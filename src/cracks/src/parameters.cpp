@@ -36,6 +36,39 @@ StressSource readStress(const Dictionary& d) {
     return s;
 }
 
+// The threshold and its lengths: tensileStrength (or toughness), stressShadow, flawSpacing.
+void readThreshold(const Dictionary& dict, CrackParameters& p) {
+    p.toughness = dict.getScalar("toughness", p.toughness);
+    if (dict.found("tensileStrength")) {
+        if (dict.found("toughness"))
+            dict.fail("tensileStrength", "give either tensileStrength [Pa] or toughness [N/m], not both");
+        p.tensileStrength = dict.getScalar("tensileStrength");
+        if (!(p.tensileStrength > 0.0)) dict.fail("tensileStrength", "must be > 0");
+        // Physical units: the thesis relaxation (in element units) is off unless asked for.
+        p.relaxationSteps = 0;
+    }
+    if (dict.found("stressShadow")) {
+        p.stressShadow = dict.getScalar("stressShadow");
+        if (!(p.stressShadow > 0.0)) dict.fail("stressShadow", "must be > 0");
+    }
+    if (dict.found("flawSpacing")) {
+        // The raw toughness is a per-node force of the mesh, not a property of the material:
+        // a correlation length of its scatter has no meaning there.
+        if (!dict.found("tensileStrength"))
+            dict.fail("flawSpacing", "only with tensileStrength [Pa] (the raw toughness's scatter is a draw per node)");
+        p.flawSpacing = dict.getScalar("flawSpacing");
+        if (!(p.flawSpacing > 0.0)) dict.fail("flawSpacing", "must be > 0");
+    }
+}
+
+// With tensileStrength the scatter is a field of the material: it needs its length.
+void requireStrengthFieldSpacing(const Dictionary& dict, const CrackParameters& p) {
+    if (p.tensileStrength > 0.0 && p.toughnessVariation > 0.0 && !(strengthFieldSpacing(p) > 0.0))
+        dict.fail("flawSpacing", "missing: with tensileStrength and toughnessVariation > 0 give flawSpacing [m], the "
+                                 "correlation length of the strength's scatter (or a stressShadow, whose length is "
+                                 "then used)");
+}
+
 }  // namespace
 
 void validate(const CrackParameters& p) {
@@ -44,6 +77,8 @@ void validate(const CrackParameters& p) {
     require(p.toughness > 0.0 && std::isfinite(p.toughness), "toughness must be > 0");
     require(p.tensileStrength >= 0.0 && std::isfinite(p.tensileStrength), "tensileStrength must be > 0");
     require(p.stressShadow >= 0.0 && std::isfinite(p.stressShadow), "stressShadow must be > 0");
+    require(p.flawSpacing >= 0.0 && std::isfinite(p.flawSpacing), "flawSpacing must be > 0");
+    require(p.flawSpacing == 0.0 || p.tensileStrength > 0.0, "flawSpacing is only meaningful with tensileStrength");
     require(p.iterations >= 0 && p.iterations <= kMaxIterations, "iterations must lie in [0, " + std::to_string(kMaxIterations) + "]");
     require(p.splitsPerIteration >= 1 && p.splitsPerIteration <= kMaxSplitsPerIteration,
             "splitsPerIteration must lie in [1, " + std::to_string(kMaxSplitsPerIteration) + "]");
@@ -60,27 +95,17 @@ void validate(const CrackParameters& p) {
             "clampFactor must be 0 (no clamp) or >= 1");
     require(p.toughnessVariation >= 0.0 && p.toughnessVariation < 1.0, "toughnessVariation must lie in [0, 1)");
     require(p.openWidth >= 0.0 && std::isfinite(p.openWidth), "openWidth must be >= 0");
+    require(!(p.tensileStrength > 0.0 && p.toughnessVariation > 0.0) || strengthFieldSpacing(p) > 0.0,
+            "tensileStrength with toughnessVariation > 0 needs flawSpacing (or stressShadow) > 0");
 }
 
 CrackParameters readParameters(const Dictionary& dict) {
     dict.checkKeywords({"FoamFile", "stress", "toughness", "iterations", "splitsPerIteration", "relaxationSteps",
                         "relaxationRate", "propagation", "snapAngle", "boundarySnapAngle", "clampFactor",
-                        "toughnessVariation", "seed", "openWidth", "tensileStrength", "stressShadow"});
+                        "toughnessVariation", "seed", "openWidth", "tensileStrength", "stressShadow", "flawSpacing"});
     CrackParameters p;
     if (dict.found("stress")) p.stress = readStress(dict.subDict("stress"));
-    p.toughness = dict.getScalar("toughness", p.toughness);
-    if (dict.found("tensileStrength")) {
-        if (dict.found("toughness"))
-            dict.fail("tensileStrength", "give either tensileStrength [Pa] or toughness [N/m], not both");
-        p.tensileStrength = dict.getScalar("tensileStrength");
-        if (!(p.tensileStrength > 0.0)) dict.fail("tensileStrength", "must be > 0");
-        // Physical units: the thesis relaxation (in element units) is off unless asked for.
-        p.relaxationSteps = 0;
-    }
-    if (dict.found("stressShadow")) {
-        p.stressShadow = dict.getScalar("stressShadow");
-        if (!(p.stressShadow > 0.0)) dict.fail("stressShadow", "must be > 0");
-    }
+    readThreshold(dict, p);
     // Counts are bounded before they become ints: a huge count is a typing error, not hours of work.
     auto boundedCount = [&](const char* keyword, int fallback, long long lowest, long long highest) {
         const long long n = dict.getInteger(keyword, fallback);
@@ -131,6 +156,7 @@ CrackParameters readParameters(const Dictionary& dict) {
     if (!dict.found("tensileStrength") && !dict.found("toughness"))
         dict.fail("tensileStrength",
                   "missing: give the material's tensileStrength [Pa] (or the raw threshold toughness [N/m])");
+    requireStrengthFieldSpacing(dict, p);
     validate(p);
     return p;
 }

@@ -781,6 +781,7 @@ TEST(CrackGrowthDeathTest, PhysicalUnitsNeverDivideByAZeroThreshold) {
         p.tensileStrength = 0.2;  // Pa, against an isotropic 1 Pa: every node fails
         p.stress.magnitude = 1.0;
         p.stressShadow = seed % 2 ? 0.1 : 0.0;
+        p.flawSpacing = 0.1;  // the strength's scatter, on the shadow's lattice of the odd seeds
         p.iterations = 60;
         p.splitsPerIteration = 8;
         p.seed = seed;

@@ -108,7 +108,43 @@ TEST(CrackDictionary, PhysicalUnits) {
     EXPECT_EQ(p.tensileStrength, 2e5);
     EXPECT_EQ(p.stressShadow, 0.3);
     EXPECT_EQ(p.relaxationSteps, 0);  // the thesis relaxation works in element units: off unless asked for
-    EXPECT_EQ(readParameters(Dictionary::parse("tensileStrength 2e5; relaxationSteps 2;", "d")).relaxationSteps, 2);
+    EXPECT_EQ(p.flawSpacing, 0.0);
+    EXPECT_EQ(strengthFieldSpacing(p), 0.3);  // the shadow's length when no flawSpacing is given
+    EXPECT_EQ(readParameters(Dictionary::parse("tensileStrength 2e5; flawSpacing 0.1; relaxationSteps 2;", "d"))
+                  .relaxationSteps,
+              2);
+}
+
+// flawSpacing, the correlation length of the strength's scatter (issue 18, item 5): with
+// tensileStrength it sets the lattice (over stressShadow's); with a scatter and no length the
+// dictionary is refused naming it; with the raw toughness it is refused (no meaning there).
+TEST(CrackDictionary, FlawSpacing) {
+    const CrackParameters p = readParameters(Dictionary::parse("tensileStrength 2e5; flawSpacing 0.04;", "d"));
+    EXPECT_EQ(p.flawSpacing, 0.04);
+    EXPECT_EQ(strengthFieldSpacing(p), 0.04);
+    const CrackParameters both =
+        readParameters(Dictionary::parse("tensileStrength 2e5; stressShadow 0.3; flawSpacing 0.04;", "d"));
+    EXPECT_EQ(strengthFieldSpacing(both), 0.04);
+    EXPECT_NO_THROW(readParameters(Dictionary::parse("tensileStrength 2e5; toughnessVariation 0;", "d")));
+    EXPECT_EQ(errorOf("iterations 3;\ntensileStrength 2e5;"),
+              "crackDict: line 1: keyword 'flawSpacing': missing: with tensileStrength and toughnessVariation > 0 "
+              "give flawSpacing [m], the correlation length of the strength's scatter (or a stressShadow, whose "
+              "length is then used)");
+    EXPECT_EQ(errorOf("tensileStrength 2e5;\nflawSpacing 0;"), "crackDict: line 2: keyword 'flawSpacing': must be > 0");
+    EXPECT_EQ(errorOf("toughness 0.02;\nflawSpacing 0.1;"),
+              "crackDict: line 2: keyword 'flawSpacing': only with tensileStrength [Pa] (the raw toughness's scatter "
+              "is a draw per node)");
+    EXPECT_EQ(errorOf("tensileStrength 2e5; flawSpacing 0.1; flawSpacng 1;").rfind(
+                  "crackDict: line 1: keyword 'flawSpacng': unknown keyword, did you mean 'flawSpacing'?", 0),
+              0u);
+    // The same rules for parameters set in code (CrackSurface validates them).
+    CrackParameters code;
+    code.tensileStrength = 2e5;
+    EXPECT_THROW(validate(code), std::invalid_argument);
+    code.flawSpacing = 0.1;
+    EXPECT_NO_THROW(validate(code));
+    code.tensileStrength = 0.0;
+    EXPECT_THROW(validate(code), std::invalid_argument);
 }
 
 TEST(CrackDictionary, MissingFileIsAnError) {

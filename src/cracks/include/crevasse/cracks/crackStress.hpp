@@ -14,10 +14,12 @@
 // slivers of a raw marching-cubes mesh (kappa up to 1e5 x the median) cannot lift the cap;
 // on meshes without such outliers it is the plain mean.
 //
-// Randomness: only the per-node toughness variation tau_i = tau (1 + v (2u - 1)), drawn
-// with mt19937_64(seed) for the input nodes in order and then for each inserted node (in
-// physical units with a shadow a lattice field of the material instead, evaluated at the
-// node's reference position X: materialVariation); it breaks the symmetry of regular meshes.
+// Randomness: only the per-node toughness variation tau_i = tau (1 + v (2u - 1)); it breaks
+// the symmetry of regular meshes. In physical units (tensileStrength) it is a lattice field
+// of the material of spacing flawSpacing (default stressShadow), evaluated at the node's
+// reference position X (materialVariation), so it goes with the material from frame to
+// frame; with the raw toughness it is drawn with mt19937_64(seed) for the input nodes in
+// order and then for each inserted node.
 //
 // Code: set-up, element splits, node responses, separation and relaxation in
 // crackStress.cpp, the stress shadow in crackShadow.cpp.
@@ -45,12 +47,13 @@ struct CrackInputError : std::runtime_error {
 
 // The input's point field of the material points' reference positions X (where each was
 // when the surface was first seen; the crack tracker carries it from frame to frame). In
-// physical units with a shadow the toughness variation is a field of X, so a node's
-// strength goes with the material; without the field X is the node's position.
+// physical units the toughness variation is a field of X, so a node's strength goes with
+// the material; without the field X is the node's position.
 inline const char* const kReferencePositionField = "referencePosition";
 
-// 1 + v (2u(X) - 1) in physical units with a shadow (tensileStrength > 0, stressShadow L > 0):
-// u uniform values of the seed on a lattice of spacing L, trilinear at the reference position X.
+// 1 + v (2u(X) - 1) in physical units (tensileStrength > 0): u uniform values of the seed on a
+// lattice of spacing L = strengthFieldSpacing (flawSpacing, else stressShadow), trilinear at
+// the reference position X; 1 where there is no L (only allowed with v = 0).
 double materialVariation(const CrackParameters& params, const Vec3& referencePosition);
 
 class CrackStress {
@@ -74,7 +77,7 @@ public:
 
     // Nodes.
     // 1 + v (2u - 1) for a new node of reference position X (materialVariation in physical
-    // units with a shadow, else the next seeded draw).
+    // units, else the next seeded draw).
     double drawVariation(const Vec3& referencePosition);
     // v+ of node v under a unit uniaxial stress along its kResponseDirections tangent
     // directions (its star in `mesh` as it is now); sets its response, spacing, toughness.

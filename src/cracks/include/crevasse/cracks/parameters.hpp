@@ -17,6 +17,10 @@
 //                                 //   node fails where the stress passes sigma_t on any mesh
 //     // stressShadow     0.05;   // L [m] (> 0): a crack relieves the traction across it in the
 //                                 //   elements beside it by exp(-x/L), x their distance to it
+//     // flawSpacing      0.05;   // [m] (> 0; only with tensileStrength): the correlation length
+//                                 //   of the strength's scatter, the lattice spacing of the field
+//                                 //   1 + v (2u(X) - 1) of the material point X (materialVariation);
+//                                 //   default stressShadow; with v > 0 one of the two is required
 //     iterations          150;    // N_T   (0 ... 100000; the run stops early once an
 //                                 //        iteration changes nothing: no split, same stress;
 //                                 //        with tensileStrength, at the first that splits nothing)
@@ -27,7 +31,9 @@
 //     snapAngle           15;     // degrees: use an existing edge closer than this
 //     boundarySnapAngle   25;     // degrees: the same toward a boundary or crack edge
 //     clampFactor         8;      // c of kappa_avg = c mean(kappa_i) (3.16); 0 = no clamp
-//     toughnessVariation  0.05;   // tau_i = tau (1 + v (2u - 1)), u seeded uniform in [0, 1)
+//     toughnessVariation  0.05;   // tau_i = tau (1 + v (2u - 1)), u seeded uniform in [0, 1): a
+//                                 //   draw per node with toughness, a field of the material
+//                                 //   point with tensileStrength (flawSpacing)
 //     seed                0;
 //     openWidth           0;      // > 0: move the two sides of every crack apart by this
 //
@@ -68,6 +74,7 @@ struct CrackParameters {
     double toughness = 0.02;
     double tensileStrength = 0.0;  // sigma_t [Pa]; > 0 replaces toughness by sigma_t x spacing
     double stressShadow = 0.0;     // L [m]; 0 = no stress shadow
+    double flawSpacing = 0.0;      // [m]; the lattice of the strength's scatter; 0 = stressShadow's
     int iterations = 150;
     int splitsPerIteration = 6;
     int relaxationSteps = 3;
@@ -81,8 +88,15 @@ struct CrackParameters {
     double openWidth = 0.0;
 };
 
-// Throws std::invalid_argument naming the parameter when a value is out of range.
+// Throws std::invalid_argument naming the parameter when a value is out of range (or
+// tensileStrength with a scatter but no length for it: flawSpacing).
 void validate(const CrackParameters& p);
+
+// The lattice spacing of the strength's scatter with tensileStrength: flawSpacing if given,
+// else stressShadow (0: neither, allowed only without scatter).
+inline double strengthFieldSpacing(const CrackParameters& p) {
+    return p.flawSpacing > 0.0 ? p.flawSpacing : p.stressShadow;
+}
 
 // Reads a dictionary (missing keywords keep their defaults) and validates it; errors are
 // DictionaryError naming file, line and keyword.
