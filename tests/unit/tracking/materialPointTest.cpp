@@ -218,3 +218,149 @@ TEST(MaterialPoint, CrackNodesTakeTheFieldAtTheirReferencePosition) {
     cracks::CrackSurface a(mesh, raw), b(withX, raw);
     for (int v = 0; v < a.pointCount(); ++v) ASSERT_EQ(a.toughnessFactor(v), b.toughnessFactor(v)) << "node " << v;
 }
+
+namespace {
+
+// The physical options without a stress shadow: the strength's scatter on the lattice of
+// flawSpacing alone (what every tutorial uses).
+TrackerOptions flawOptions() {
+    TrackerOptions o = physicalOptions();
+    o.cracks.stressShadow = 0.0;
+    o.cracks.flawSpacing = kShadow;
+    return o;
+}
+
+struct CarriedFactors {
+    int matched = 0;       // nodes of a later frame at the material point of a node of frame 0
+    double largest = 0.0;  // largest |factor there - factor of that frame-0 node|
+    double mean = 0.0;
+    double fieldWorst = 0.0;  // largest |factor - materialVariation(x - u t)| (physical units)
+    int splits = 0;
+};
+
+// Frames 0, 1, 2 of the plate translated at u, cracking under `tension` along x. A node of
+// frame k is the material point of a frame-0 node j when x_i - u t = x_j to 1e-9 m: the
+// crack points, which the tracker advects (exactly, at a uniform velocity) and re-tiles as
+// fixed vertices, and their copies on the lips.
+CarriedFactors carryThroughFrames(const TrackerOptions& options, const Vec3& u, double tension) {
+    CrackTracker tracker(options);
+    CarriedFactors r;
+    TriangleMesh first;
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double t = k;
+        const Frame frame = tracker.advance(plate(t * u, u, tension), t);
+        const TriangleMesh& s = frame.surface;
+        r.splits += frame.statistics.splits;
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+            const Vec3 X0 = s.points[i] - t * u;
+            if (options.cracks.tensileStrength > 0.0)
+                r.fieldWorst =
+                    std::max(r.fieldWorst, std::abs(factorAt(s, i) - cracks::materialVariation(options.cracks, X0)));
+            if (k == 0) continue;
+            for (std::size_t j = 0; j < first.points.size(); ++j) {
+                if ((first.points[j] - X0).norm() > 1e-9) continue;
+                const double d = std::abs(factorAt(s, i) - factorAt(first, j));
+                r.largest = std::max(r.largest, d);
+                sum += d;
+                ++r.matched;
+                break;
+            }
+        }
+        if (k == 0) first = s;
+    }
+    r.mean = r.matched ? sum / r.matched : 0.0;
+    return r;
+}
+
+}  // namespace
+
+// Issue 18, item 5, without a stress shadow (every tutorial: tensileStrength and flawSpacing):
+// the plate translated between frames keeps the toughness factor of its material points.
+// Every node of every frame has the factor frame 0 gave its material point, the field at
+// x - u t, to 1e-12; the nodes that are the same material point as a node of frame 0 (the
+// carried crack points) have that node's factor, to 1e-12.
+// Negative control: the old behaviour, a seeded draw per node in every frame, fails this.
+// tensileStrength without stressShadow drew uniform01(rng_) per node, as the raw toughness
+// still does (CrackStress::drawVariation); run in those units the same carried points have
+// factors that differ from frame 0's by order v (mean above v/4).
+TEST(MaterialPoint, TranslatedPlateWithoutShadowKeepsTheToughness) {
+    const Vec3 u(0.07, 0.03, 0.0);
+    const double kLoad = 0.97 * kStrength;  // without a shadow: only the weaker material cracks
+    const CarriedFactors field = carryThroughFrames(flawOptions(), u, kLoad);
+    std::printf("  flawSpacing: %d carried nodes, factors off by %.2e largest; field off by %.2e; %d splits\n",
+                field.matched, field.largest, field.fieldWorst, field.splits);
+    EXPECT_GT(field.splits, 0) << "no cracks";
+    EXPECT_GT(field.matched, 20) << "too few carried crack points to compare";
+    EXPECT_LE(field.largest, 1e-12);
+    EXPECT_LE(field.fieldWorst, 1e-12);
+
+    TrackerOptions drawn = flawOptions();
+    drawn.cracks.tensileStrength = 0.0;
+    drawn.cracks.flawSpacing = 0.0;
+    drawn.cracks.toughness = kStrength / std::sqrt(double(drawn.retile.vertices));  // sigma_t x edge
+    const CarriedFactors control = carryThroughFrames(drawn, u, kLoad);
+    std::printf("  per-node draw: %d carried nodes, factors off by %.4f mean, %.4f largest\n", control.matched,
+                control.mean, control.largest);
+    ASSERT_GT(control.matched, 20) << "the control has too few carried crack points";
+    EXPECT_GT(control.mean, 0.25 * kVariation) << "the per-node draw should have redrawn the carried points";
+}
+
+namespace {
+
+struct FactorStatistics {
+    double mean = 0.0, spread = 0.0;  // over the values (spread: standard deviation)
+};
+
+FactorStatistics statistics(const std::vector<double>& values) {
+    FactorStatistics s;
+    for (double f : values) s.mean += f;
+    s.mean /= double(values.size());
+    for (double f : values) s.spread += (f - s.mean) * (f - s.mean);
+    s.spread = std::sqrt(s.spread / double(values.size()));
+    return s;
+}
+
+// The factors of the nodes of the 1 m plate re-tiled to `vertices` (X = x).
+std::vector<double> nodeFactors(const cracks::CrackParameters& p, int vertices) {
+    RetileOptions r;
+    r.vertices = vertices;
+    r.seed = 5;
+    r.maxVerticesPerTriangle = 1e9;
+    const TriangleMesh mesh = retileSurface(plate(Vec3::Zero(), Vec3::Zero(), 0.0), r).mesh;
+    const cracks::CrackSurface c(mesh, p);
+    std::vector<double> f(std::size_t(c.pointCount()));
+    for (int v = 0; v < c.pointCount(); ++v) f[std::size_t(v)] = c.toughnessFactor(v);
+    return f;
+}
+
+}  // namespace
+
+// The strength's scatter is a property of the material, not of the re-tiling: the mean and
+// the spread (standard deviation) of the toughness factor over the plate are the same on
+// 1000 and 8000 vertices and equal to those of the field itself over the plate (a 400 x 400
+// midpoint quadrature), two-sided. Tolerances from the node sampling: the spread of the
+// factor is about 2 v / sqrt(27) = 0.019 (bilinear interpolation of uniform values in the
+// lattice plane z = 0), so 1000 nodes give its mean to about 0.019 / sqrt(1000) = 6e-4
+// (independent samples; the re-tiling's even spacing does better) and its spread to about
+// 1 / sqrt(2000) = 2 %: 2e-3 and 10 %.
+TEST(MaterialPoint, FactorStatisticsDoNotDependOnTheResolution) {
+    cracks::CrackParameters p = flawOptions().cracks;
+    p.stress.magnitude = 0.0;
+    std::vector<double> quadrature;
+    const int n = 400;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            quadrature.push_back(cracks::materialVariation(p, Vec3((i + 0.5) / n, (j + 0.5) / n, 0.0)));
+    const FactorStatistics field = statistics(quadrature);
+    const FactorStatistics coarse = statistics(nodeFactors(p, 1000)), fine = statistics(nodeFactors(p, 8000));
+    std::printf("  factor mean / spread: field %.5f / %.5f, 1000 vertices %.5f / %.5f, 8000 vertices %.5f / %.5f\n",
+                field.mean, field.spread, coarse.mean, coarse.spread, fine.mean, fine.spread);
+    EXPECT_GT(field.spread, 0.25 * kVariation) << "the field has hardly any scatter";
+    EXPECT_NEAR(coarse.mean, fine.mean, 2e-3);
+    EXPECT_NEAR(coarse.spread / fine.spread, 1.0, 0.1);
+    for (const FactorStatistics& s : {coarse, fine}) {
+        EXPECT_NEAR(s.mean, field.mean, 2e-3);
+        EXPECT_NEAR(s.spread / field.spread, 1.0, 0.1);
+    }
+}
