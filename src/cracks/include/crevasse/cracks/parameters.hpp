@@ -40,8 +40,10 @@
 // Defaults are the thesis author's presets (tau 0.02, alpha 0.95, 6 splits, rate 0.005,
 // 3 relaxation steps, 150 iterations). Node forces are stress times length, so tau is a
 // force: it must be chosen for the mesh spacing (v+ of a uniformly stretched interior
-// node is about stress x spacing). tensileStrength and stressShadow give the same model in
-// physical units, independent of the mesh spacing (src/cracks/README.md, "Physical units").
+// node is about stress x spacing). tensileStrength, stressShadow and flawSpacing give the same
+// model in physical units, independent of the mesh spacing (src/cracks/README.md, "Physical
+// units"); there the toughness scatter is a field of the material point, carried with it from
+// frame to frame (docs/surfaceCracks.md, "Material points").
 // With tensileStrength, iterations is a maximum: the run stops at the first iteration in
 // which no node fails (when relaxation is off; read from a dictionary, tensileStrength
 // turns relaxationSteps to 0 unless it is given).
