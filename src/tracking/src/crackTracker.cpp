@@ -540,7 +540,7 @@ void outputFrame(const cracks::CrackSurface& cut, const CrackSet& cracks, const 
     options.pointWidth = cutPointWidths(cut, cracks, opening);
     TriangleMesh output = cracks::crackOutputMesh(cut, options);
     // Each node's share of the toughness variation (a field of its material point in
-    // physical units with a shadow).
+    // physical units).
     Field factor = makeField(FieldKind::scalar, output.points.size());
     for (std::size_t v = 0; v < output.points.size(); ++v) factor.values[v] = cut.toughnessFactor(int(v));
     output.pointData["toughnessFactor"] = std::move(factor);

@@ -1,7 +1,8 @@
-// Frame continuity of the toughness (issue 18, item 5): in physical units with a stress
-// shadow the toughness variation 1 + v (2u - 1) is a lattice field of the material point's
-// reference position X, which the tracker carries with the surface from frame to frame
-// (docs/surfaceCracks.md, "Material points"). The independent reference is the analytic
+// Frame continuity of the toughness (issue 18, item 5): in physical units the toughness
+// variation 1 + v (2u - 1) is a lattice field (spacing flawSpacing, else stressShadow) of
+// the material point's reference position X, which the tracker carries with the surface
+// from frame to frame (docs/surfaceCracks.md, "Material points"). The first tests run with
+// a shadow, the last two without (flawSpacing alone, as every tutorial). The independent reference is the analytic
 // motion: a plate translated at constant velocity u has its material point of frame 0 at
 // x - u t, whatever the tracker did; the negative control is the Eulerian field (X = x),
 // which changes by order v as the plate moves through the lattice.

@@ -107,8 +107,8 @@ public:
     // zeta at node v, with a tip's boost
     Mat3 separationTensor(int v) const { return stress_.separationTensor(mesh_, registry_, v); }
     double toughness(int v) const { return stress_.toughness(v); }
-    // 1 + v (2u - 1) of node v: its share of the toughness variation (in physical units
-    // with a shadow a field of its reference position, kReferencePositionField).
+    // 1 + v (2u - 1) of node v: its share of the toughness variation (in physical units a
+    // field of its reference position, kReferencePositionField).
     double toughnessFactor(int v) const { return stress_.toughnessFactor(v); }
     // h_i [m]: the v+ a unit uniaxial stress gives the node as it was made, averaged over
     // the stress directions in its tangent plane (about the mesh spacing); with

@@ -25,8 +25,8 @@
 // the Heun step of 1 (over the frame interval), and each vertex of the new re-tiled surface
 // takes its reference position X (where its material point was when the surface was first
 // seen) from it, X = X(p) + (x - p) at the closest point p, X = x where there is none
-// within lostDistance; in physical units with a shadow the toughness variation is a field
-// of X (docs/surfaceCracks.md, "Material points").
+// within lostDistance; in physical units the toughness variation is a field of X, on the
+// lattice of flawSpacing (docs/surfaceCracks.md, "Material points").
 //
 // The surface handed in is the free surface of the frame with the point field "U" (the
 // velocity; without it the cracks stay where they are) and the stress field. The tracker
