@@ -285,6 +285,9 @@ std::string CrackTracker::describeSettings() const {
     if (s.cracks.tensileStrength > 0.0) os << "tensile strength " << s.cracks.tensileStrength << " Pa";
     else os << "toughness " << s.cracks.toughness;
     if (s.cracks.stressShadow > 0.0) os << ", stress shadow " << s.cracks.stressShadow << " m";
+    if (s.cracks.tensileStrength > 0.0 && s.cracks.toughnessVariation > 0.0)
+        os << ", its scatter " << s.cracks.toughnessVariation << " over " << cracks::strengthFieldSpacing(s.cracks)
+           << " m (flaw spacing)";
     os << ", " << s.cracks.iterations << " iterations x " << s.cracks.splitsPerIteration
        << " splits, stress "
        << (s.cracks.stress.type == cracks::StressSource::Type::field ? "field " + s.cracks.stress.fieldName
