@@ -284,7 +284,9 @@ CarriedFactors carryThroughFrames(const TrackerOptions& options, const Vec3& u, 
 // Negative control: the old behaviour, a seeded draw per node in every frame, fails this.
 // tensileStrength without stressShadow drew uniform01(rng_) per node, as the raw toughness
 // still does (CrackStress::drawVariation); run in those units the same carried points have
-// factors that differ from frame 0's by order v (mean above v/4).
+// factors that differ from frame 0's by order v (mean above v/4). Checked against the old
+// drawVariation itself (tensileStrength without stressShadow drawing per node): the first
+// part fails, the carried points off by 0.098 and the field by 0.098.
 TEST(MaterialPoint, TranslatedPlateWithoutShadowKeepsTheToughness) {
     const Vec3 u(0.07, 0.03, 0.0);
     const double kLoad = 0.97 * kStrength;  // without a shadow: only the weaker material cracks
@@ -344,7 +346,9 @@ std::vector<double> nodeFactors(const cracks::CrackParameters& p, int vertices) 
 // factor is about 2 v / sqrt(27) = 0.019 (bilinear interpolation of uniform values in the
 // lattice plane z = 0), so 1000 nodes give its mean to about 0.019 / sqrt(1000) = 6e-4
 // (independent samples; the re-tiling's even spacing does better) and its spread to about
-// 1 / sqrt(2000) = 2 %: 2e-3 and 10 %.
+// 1 / sqrt(2000) = 2 %: 2e-3 and 10 %. (A draw per node has a mean and spread independent of
+// the resolution too, 1.000 and v / sqrt(3) = 0.029: the old drawVariation fails only the
+// comparison with the field; what it lacks is the carrying, the test above.)
 TEST(MaterialPoint, FactorStatisticsDoNotDependOnTheResolution) {
     cracks::CrackParameters p = flawOptions().cracks;
     p.stress.magnitude = 0.0;
