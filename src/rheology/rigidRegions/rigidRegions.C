@@ -4,6 +4,7 @@
 
 #include "rigidRegions.H"
 #include "strainRateStress.H"
+#include "profiling.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -38,13 +39,21 @@ Foam::tmp<Foam::volSymmTensorField> Foam::rigidRegions::stress() const
 
 void Foam::rigidRegions::correct()
 {
-    markRigidCells();
+    // (each step named for OpenFOAM's profiling: bench/solver/scaling)
+    {
+        addProfiling(yieldTest, "rigidity.yieldTest");
+        markRigidCells();
+    }
 
     label nBodies = 0;
-    cellBody_ = findBodies(nBodies);
+    {
+        addProfiling(floodFill, "rigidity.floodFill");
+        cellBody_ = findBodies(nBodies);
+    }
 
     // The bodies' momentum without the wall friction the momentum equation
     // gave their wall cells: a body gets its Coulomb friction as a whole
+    addProfiling(bodyMotion, "rigidity.bodies");
     bodies_.setSize(nBodies);
     sumBodies(freeVelocity(fields_.U));
     solveBodies();

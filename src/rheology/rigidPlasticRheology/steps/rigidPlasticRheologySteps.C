@@ -12,6 +12,7 @@
 #include "OSspecific.H"
 #include "fvm.H"
 #include "fvc.H"
+#include "profiling.H"
 
 void Foam::rigidPlasticRheology::solveTemperature()
 {
@@ -68,8 +69,10 @@ void Foam::rigidPlasticRheology::findRigidBodies()
 {
     // Surface cracks: no cohesion in the cells they cut, no elastic strain
     // across them, no rigid body across them
+    // (OpenFOAM's profiling names each step: bench/solver/scaling's shares)
     if (cracks_->active())
     {
+        addProfiling(crackCut, "rheology.cracks");
         correctCracks();
     }
 
@@ -77,6 +80,7 @@ void Foam::rigidPlasticRheology::findRigidBodies()
     // solver then projects U and phi to their motion (rigidProjection.H)
     if (rigidity_->active())
     {
+        addProfiling(rigidTest, "rheology.rigidity");
         correctRigidity();
     }
 }
@@ -87,7 +91,10 @@ void Foam::rigidPlasticRheology::correct()
     // elasticity: strain update (eq 3.4) from the velocity and flux after
     // the rigid projection, so that a rigid body stores no strain from the
     // motion the projection discarded
-    elasticity_->correct();
+    {
+        addProfiling(strainUpdate, "rheology.elasticity");
+        elasticity_->correct();
+    }
     if (cracks_->active() && elasticity_->active())
     {
         // and none across the cracks from this step's rate either
