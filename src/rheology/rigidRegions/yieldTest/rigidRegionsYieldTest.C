@@ -119,8 +119,7 @@ Foam::labelList Foam::rigidRegions::findBodies(label& nBodies)
 
     // Cracks separate the material on their two sides; cracksSplit: one
     // runs between two other cells
-    const boolList potentialBlocked(blockedFaces());
-    boolList blocked(potentialBlocked);
+    boolList blocked(blockedFaces());
     bool cracksSplit = false;
     if (crackFaces_)
     {
@@ -174,7 +173,7 @@ Foam::labelList Foam::rigidRegions::findBodies(label& nBodies)
     // crack's faces carried)
     if (cracksSplit)
     {
-        const regionSplit potentialRegions(mesh_, potentialBlocked);
+        const regionSplit potentialRegions(mesh_, blockedFaces());
         cellRegion_ = potentialRegions;
         nRegions_ = potentialRegions.nRegions();
     }
